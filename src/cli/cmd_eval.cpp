@@ -1,0 +1,51 @@
+#include <cstdio>
+#include <string>
+
+#include "cli/commands.h"
+#include "tarmac/envs/registry.h"
+#include "tarmac/eval/evaluate.h"
+#include "tarmac/train/checkpoint.h"
+#include "tarmac/train/config.h"
+
+namespace tarmac::cli {
+
+void add_eval_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("eval", "Evaluate a checkpoint (decentralized execution)");
+  auto ckpt = std::make_shared<std::string>();
+  auto episodes = std::make_shared<int>(1000);
+  auto seed = std::make_shared<int64_t>(12345);
+  auto json = std::make_shared<bool>(false);
+  auto greedy = std::make_shared<bool>(false);
+  auto num_envs = std::make_shared<int>(100);
+  auto threads = std::make_shared<int>(1);
+  cmd->add_option("--checkpoint", *ckpt, "checkpoint file (carries its config)")->required();
+  cmd->add_option("--episodes", *episodes, "number of episodes")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", *seed, "evaluation seed")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", *json, "print one JSON object");
+  cmd->add_flag("--greedy", *greedy, "take the most likely action instead of sampling");
+  cmd->add_option("--num-envs", *num_envs, "parallel environments")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", *threads, "intra-op threads")->check(CLI::PositiveNumber);
+  cmd->callback([=] {
+    at::set_num_threads(*threads);
+    CheckpointMeta meta = read_checkpoint_meta(*ckpt);
+    Config config = Config::from_yaml(meta.config_yaml, *ckpt);
+    auto probe = make_env(config.env_name(), config.env(), 1);
+    Policy policy(config.policy_options(probe->spec()));
+    load_checkpoint(*ckpt, policy, nullptr);
+    EvalResult r = evaluate(policy, config, *episodes, static_cast<uint64_t>(*seed), *greedy,
+                            *num_envs);
+    if (*json) {
+      std::printf("%s\n", eval_result_json(r).c_str());
+    } else {
+      std::printf("episodes             %d\n", r.episodes);
+      std::printf("success_rate         %.4f\n", r.success_rate);
+      std::printf("mean_reward          %.4f\n", r.mean_reward);
+      std::printf("mean_episode_length  %.2f\n", r.mean_episode_length);
+      for (const auto& kv : r.env_metrics) {
+        if (kv.first != "success") std::printf("%-20s %.4f\n", kv.first.c_str(), kv.second);
+      }
+    }
+  });
+}
+
+}  // namespace tarmac::cli

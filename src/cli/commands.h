@@ -1,0 +1,18 @@
+// Subcommands of the `tarmac` command-line tool; each registers itself on the CLI11 app.
+#ifndef TARMAC_CLI_COMMANDS_H_
+#define TARMAC_CLI_COMMANDS_H_
+
+#include <CLI/CLI.hpp>
+
+namespace tarmac::cli {
+
+// `tarmac info`: versions, threads and the active BLAS.
+void add_info_command(CLI::App& app);
+// `tarmac train --config FILE [key=value ...] --out DIR [--resume]`.
+void add_train_command(CLI::App& app);
+// `tarmac eval --checkpoint FILE --episodes N --seed S [--json]`.
+void add_eval_command(CLI::App& app);
+
+}  // namespace tarmac::cli
+
+#endif  // TARMAC_CLI_COMMANDS_H_

@@ -1,0 +1,28 @@
+// tarmac: command-line front end of the library. Each subcommand lives in its own file.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "tarmac/util/params.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tarmac: targeted multi-agent communication (TarMAC, Das et al. 2019)"};
+  app.require_subcommand(1);
+  tarmac::cli::add_info_command(app);
+  tarmac::cli::add_train_command(app);
+  tarmac::cli::add_eval_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const tarmac::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,79 @@
+// The agent policy of paper section 4: observation encoder, 1-layer GRU (hidden 128), action head,
+// and a communication module; parameters are shared by all agents. Plus the centralized critic,
+// used only in training.
+#ifndef TARMAC_MODELS_POLICY_H_
+#define TARMAC_MODELS_POLICY_H_
+
+#include <memory>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "tarmac/envs/env.h"
+#include "tarmac/models/comm.h"
+#include "tarmac/models/encoder.h"
+
+namespace tarmac {
+
+// Architecture of a policy.
+struct PolicyOptions {
+  int dense_dim = 0;
+  int sparse_dim = 0;
+  int sparse_slots = 0;
+  int num_actions = 2;
+  int critic_hidden = 128;
+  CommOptions comm;
+};
+
+// Recurrent state carried between steps: hidden states and the message each agent will read.
+struct PolicyState {
+  torch::Tensor h;        // [E, N, H]
+  torch::Tensor message;  // [E, N, C]
+};
+
+// What one step of the policy produces.
+struct PolicyStep {
+  torch::Tensor logits;                     // [E, N, A] action logits
+  PolicyState next;                         // h^t and c^{t+1}
+  std::vector<torch::Tensor> comm_weights;  // per round [E, N, N]
+};
+
+class PolicyImpl : public torch::nn::Module {
+ public:
+  explicit PolicyImpl(const PolicyOptions& options);
+
+  // Zero state for `num_envs` x `max_agents` agents.
+  PolicyState initial_state(int num_envs, int max_agents) const;
+
+  // One decentralized step: h^t = GRU([enc(o^t) || c^t], h^{t-1}) for alive agents (zero for
+  // inactive ones, so an agent that enters starts from a blank state), action logits from h^t, and
+  // the messages sent at t aggregated into c^{t+1}. `alive` is a float 0/1 mask [E, N].
+  PolicyStep step(const ObsBatch& obs, const torch::Tensor& alive, const PolicyState& state);
+
+  // Centralized critic: V_i from agent i's hidden state and the mean, over the other alive agents
+  // of the same environment, of their hidden states and one-hot actions. Agent i's own action is
+  // left out so that V_i is a valid baseline for i's policy gradient. h [T, E, N, H], actions
+  // [T, E, N] int64, alive [T, E, N] float; returns [T, E, N].
+  torch::Tensor value(const torch::Tensor& h, const torch::Tensor& actions,
+                      const torch::Tensor& alive);
+
+  const PolicyOptions& options() const { return options_; }
+  // Floating-point operations of one agent-step of the actor, with N agents per environment.
+  double actor_flops_per_agent(int n) const;
+  // Floating-point operations of the critic per agent-step.
+  double critic_flops_per_agent() const;
+
+ private:
+  PolicyOptions options_;
+  SparseEncoder encoder_{nullptr};
+  torch::nn::GRUCell gru_{nullptr};
+  std::shared_ptr<CommModule> comm_;
+  torch::nn::Linear action_head_{nullptr};
+  torch::nn::Linear critic_in_{nullptr};
+  torch::nn::Linear critic_out_{nullptr};
+};
+TORCH_MODULE(Policy);
+
+}  // namespace tarmac
+
+#endif  // TARMAC_MODELS_POLICY_H_

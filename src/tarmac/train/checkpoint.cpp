@@ -1,0 +1,98 @@
+#include "tarmac/train/checkpoint.h"
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "tarmac/util/params.h"
+
+namespace tarmac {
+namespace {
+
+constexpr int64_t kFormatVersion = 1;
+
+torch::Tensor string_tensor(const std::string& s) {
+  torch::Tensor t = torch::empty({static_cast<int64_t>(s.size())}, torch::kUInt8);
+  std::memcpy(t.data_ptr<uint8_t>(), s.data(), s.size());
+  return t;
+}
+
+std::string tensor_string(const torch::Tensor& t) {
+  return std::string(reinterpret_cast<const char*>(t.data_ptr<uint8_t>()), t.numel());
+}
+
+void open_archive(const std::string& path, torch::serialize::InputArchive* archive) {
+  if (!std::filesystem::exists(path)) throw InputError("checkpoint '" + path + "' does not exist");
+  try {
+    archive->load_from(path);
+  } catch (const std::exception& e) {
+    throw InputError("checkpoint '" + path + "' is corrupt or not a tarmac checkpoint: " +
+                     std::string(e.what()).substr(0, 200));
+  }
+}
+
+}  // namespace
+
+void save_checkpoint(const std::string& path, Policy& policy, torch::optim::Optimizer* optimizer,
+                     const CheckpointMeta& meta) {
+  torch::serialize::OutputArchive archive;
+  torch::serialize::OutputArchive model;
+  policy->save(model);
+  archive.write("model", model);
+  if (optimizer != nullptr) {
+    torch::serialize::OutputArchive optim;
+    optimizer->save(optim);
+    archive.write("optimizer", optim);
+  }
+  archive.write("format_version", torch::tensor(kFormatVersion));
+  archive.write("update", torch::tensor(meta.update));
+  archive.write("env_steps", torch::tensor(meta.env_steps));
+  archive.write("config", string_tensor(meta.config_yaml));
+  const std::string tmp = path + ".tmp";
+  archive.save_to(tmp);
+  std::filesystem::rename(tmp, path);
+}
+
+CheckpointMeta read_checkpoint_meta(const std::string& path) {
+  torch::serialize::InputArchive archive;
+  open_archive(path, &archive);
+  CheckpointMeta meta;
+  try {
+    torch::Tensor t;
+    archive.read("format_version", t);
+    if (t.item<int64_t>() != kFormatVersion) {
+      throw InputError("checkpoint '" + path + "' has unsupported format version " +
+                       std::to_string(t.item<int64_t>()));
+    }
+    archive.read("update", t);
+    meta.update = t.item<int64_t>();
+    archive.read("env_steps", t);
+    meta.env_steps = t.item<int64_t>();
+    archive.read("config", t);
+    meta.config_yaml = tensor_string(t);
+  } catch (const c10::Error& e) {
+    throw InputError("checkpoint '" + path + "' is missing its metadata (not a tarmac checkpoint)");
+  }
+  return meta;
+}
+
+void load_checkpoint(const std::string& path, Policy& policy, torch::optim::Optimizer* optimizer) {
+  torch::serialize::InputArchive archive;
+  open_archive(path, &archive);
+  try {
+    torch::serialize::InputArchive model;
+    archive.read("model", model);
+    policy->load(model);
+    if (optimizer != nullptr) {
+      torch::serialize::InputArchive optim;
+      archive.read("optimizer", optim);
+      optimizer->load(optim);
+    }
+  } catch (const c10::Error& e) {
+    throw InputError("checkpoint '" + path + "' does not match the model of its config: " +
+                     std::string(e.what()).substr(0, 200));
+  }
+}
+
+}  // namespace tarmac

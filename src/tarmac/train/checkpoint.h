@@ -1,0 +1,39 @@
+// Checkpoints: model parameters, optimizer state, the resolved config and the training position,
+// in one torch archive written atomically (temporary file, then rename), so an interrupted write
+// never replaces a good checkpoint. A checkpoint carries its config, so evaluation needs nothing
+// else.
+#ifndef TARMAC_TRAIN_CHECKPOINT_H_
+#define TARMAC_TRAIN_CHECKPOINT_H_
+
+#include <cstdint>
+#include <string>
+
+#include <torch/torch.h>
+
+#include "tarmac/models/policy.h"
+#include "tarmac/train/config.h"
+
+namespace tarmac {
+
+// What a checkpoint holds besides the tensors.
+struct CheckpointMeta {
+  int64_t update = 0;     // number of updates completed
+  int64_t env_steps = 0;  // environment steps completed
+  std::string config_yaml;
+};
+
+// Writes `policy`, `optimizer` (may be null) and `meta` to `path` atomically.
+void save_checkpoint(const std::string& path, Policy& policy, torch::optim::Optimizer* optimizer,
+                     const CheckpointMeta& meta);
+
+// Reads only the metadata (config and position) of the checkpoint at `path`; throws InputError if
+// the file is missing or not a tarmac checkpoint.
+CheckpointMeta read_checkpoint_meta(const std::string& path);
+
+// Loads parameters into `policy` (built from the checkpoint's config) and, if given, the
+// optimizer state; throws InputError naming the file when it is missing, corrupt or mismatched.
+void load_checkpoint(const std::string& path, Policy& policy, torch::optim::Optimizer* optimizer);
+
+}  // namespace tarmac
+
+#endif  // TARMAC_TRAIN_CHECKPOINT_H_

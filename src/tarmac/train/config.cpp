@@ -1,0 +1,179 @@
+#include "tarmac/train/config.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "tarmac/envs/registry.h"
+
+namespace tarmac {
+namespace {
+
+constexpr double kMaxInt = 2147483647.0;
+
+std::vector<ParamDef> main_defs() {
+  using T = ParamType;
+  return {
+      {"seed", T::kInt, "1", "seed of model initialisation, episodes and action sampling", 0, kMaxInt},
+      {"model.comm", T::kString, "tarmac", "communication module", 0, 0,
+       {"none", "mean", "commnet", "tarmac"}},
+      {"model.hidden", T::kInt, "128", "GRU hidden size", 1, 4096},
+      {"model.key_dim", T::kInt, "16", "TarMAC signature/query size d_k", 1, 1024},
+      {"model.value_dim", T::kInt, "32", "message value size d_v (mean, tarmac)", 1, 4096},
+      {"model.rounds", T::kInt, "1", "TarMAC communication rounds per step", 1, 16},
+      {"model.critic_hidden", T::kInt, "128", "centralized critic hidden size", 1, 4096},
+      {"train.num_envs", T::kInt, "16", "batch size B: parallel environments per update", 1, 65536},
+      {"train.updates", T::kInt, "2000", "number of updates (one batch of B episodes each)", 1, kMaxInt},
+      {"train.lr", T::kDouble, "0.0007", "RMSProp learning rate", 0, 10},
+      {"train.rmsprop_alpha", T::kDouble, "0.99", "RMSProp smoothing constant", 0, 1},
+      {"train.rmsprop_eps", T::kDouble, "1e-05", "RMSProp epsilon", 0, 1},
+      {"train.gamma", T::kDouble, "0.99", "discount factor", 0, 1},
+      {"train.entropy_coef", T::kDouble, "0.01", "entropy regularisation coefficient", 0, 100},
+      {"train.value_coef", T::kDouble, "0.5", "weight of the critic loss", 0, 100},
+      {"train.critic_detach", T::kBool, "true",
+       "the critic reads the agents' hidden states without sending gradients into the policy"},
+      {"train.normalize_advantages", T::kBool, "false",
+       "scale advantages to zero mean and unit variance over the alive agent-steps of a batch"},
+      {"train.max_grad_norm", T::kDouble, "0.5", "gradient-norm clipping threshold (0: none)", 0, 1e9},
+      {"train.bptt", T::kInt, "0", "truncated BPTT length in steps (0: whole episode)", 0, kMaxInt},
+      {"train.threads", T::kInt, "1", "intra-op threads (results do not depend on it)", 1, 256},
+      {"train.log_interval", T::kInt, "50", "updates between metric rows", 1, kMaxInt},
+      {"train.checkpoint_interval", T::kInt, "200", "updates between checkpoints", 1, kMaxInt},
+      {"eval.episodes", T::kInt, "1000", "episodes of the final evaluation after training (0: skip)", 0, kMaxInt},
+      {"eval.seed", T::kInt, "1000003", "seed of the final evaluation episodes", 0, kMaxInt},
+      {"eval.num_envs", T::kInt, "100", "parallel environments during evaluation", 1, 65536},
+      {"eval.greedy", T::kBool, "false", "evaluate with the most likely action instead of sampling"},
+  };
+}
+
+std::string scalar_text(const YAML::Node& node, const std::string& key, const std::string& origin) {
+  if (!node.IsScalar()) throw InputError(origin + ": key '" + key + "' must be a scalar value");
+  return node.Scalar();
+}
+
+}  // namespace
+
+Config::Config() : main_(main_defs(), "config"), env_name_("traffic_junction") {
+  env_ = env_params(env_name_);
+}
+
+void Config::set(const std::string& key, const std::string& value) {
+  if (key == "env.name") {
+    env_ = env_params(value);  // throws for an unknown environment
+    env_name_ = value;
+    return;
+  }
+  if (key.rfind("env.", 0) == 0) {
+    env_.set(key.substr(4), value);
+    return;
+  }
+  main_.set(key, value);
+}
+
+void Config::apply_overrides(const std::vector<std::string>& overrides) {
+  // env.name first, so that other env.* overrides are checked against the right table.
+  for (const auto& o : overrides) {
+    if (o.rfind("env.name=", 0) == 0) set("env.name", o.substr(9));
+  }
+  for (const auto& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError("bad override '" + o + "': expected key=value, e.g. train.lr=0.001");
+    }
+    if (o.rfind("env.name=", 0) == 0) continue;
+    set(o.substr(0, eq), o.substr(eq + 1));
+  }
+}
+
+Config Config::from_yaml(const std::string& text, const std::string& origin,
+                         const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(origin + ": invalid YAML: " + e.what());
+  }
+  Config config;
+  if (root.IsNull()) {
+    config.apply_overrides(overrides);
+    return config;
+  }
+  if (!root.IsMap()) throw InputError(origin + ": top level must be a mapping");
+  // The environment's name decides which env keys exist, so read it first.
+  if (root["env"] && root["env"].IsMap() && root["env"]["name"]) {
+    config.set("env.name", scalar_text(root["env"]["name"], "env.name", origin));
+  }
+  for (const auto& top : root) {
+    const std::string section = top.first.as<std::string>();
+    if (top.second.IsMap()) {
+      for (const auto& kv : top.second) {
+        const std::string key = section + "." + kv.first.as<std::string>();
+        if (key == "env.name") continue;
+        try {
+          config.set(key, scalar_text(kv.second, key, origin));
+        } catch (const InputError& e) {
+          throw InputError(origin + ": " + e.what());
+        }
+      }
+    } else {
+      try {
+        config.set(section, scalar_text(top.second, section, origin));
+      } catch (const InputError& e) {
+        throw InputError(origin + ": " + e.what());
+      }
+    }
+  }
+  config.apply_overrides(overrides);
+  return config;
+}
+
+Config Config::load(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot read config file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return from_yaml(ss.str(), path, overrides);
+}
+
+std::string Config::to_yaml() const {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "seed" << YAML::Value << main_.raw("seed");
+  out << YAML::Key << "env" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << env_name_;
+  for (const auto& d : env_.defs()) out << YAML::Key << d.name << YAML::Value << env_.raw(d.name);
+  out << YAML::EndMap;
+  std::string open_section;
+  for (const auto& d : main_.defs()) {
+    const auto dot = d.name.find('.');
+    if (dot == std::string::npos) continue;
+    const std::string section = d.name.substr(0, dot);
+    if (section != open_section) {
+      if (!open_section.empty()) out << YAML::EndMap;
+      out << YAML::Key << section << YAML::Value << YAML::BeginMap;
+      open_section = section;
+    }
+    out << YAML::Key << d.name.substr(dot + 1) << YAML::Value << main_.raw(d.name);
+  }
+  if (!open_section.empty()) out << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+PolicyOptions Config::policy_options(const EnvSpec& spec) const {
+  PolicyOptions o;
+  o.dense_dim = spec.dense_dim;
+  o.sparse_dim = spec.sparse_dim;
+  o.sparse_slots = spec.sparse_slots;
+  o.num_actions = spec.num_actions;
+  o.critic_hidden = get_int("model.critic_hidden");
+  o.comm.kind = get_string("model.comm");
+  o.comm.hidden = get_int("model.hidden");
+  o.comm.key_dim = get_int("model.key_dim");
+  o.comm.value_dim = get_int("model.value_dim");
+  o.comm.rounds = get_int("model.rounds");
+  return o;
+}
+
+}  // namespace tarmac

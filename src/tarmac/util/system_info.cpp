@@ -1,0 +1,72 @@
+#include "tarmac/util/system_info.h"
+
+#include <dlfcn.h>
+
+#include <chrono>
+#include <climits>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <torch/torch.h>
+
+namespace tarmac {
+
+BlasInfo detect_blas() {
+  // A product large enough that LibTorch dispatches to BLAS gemm (and loads the library).
+  torch::Tensor a = torch::ones({64, 64});
+  torch::Tensor b = torch::mm(a, a);
+  (void)b;
+  BlasInfo info;
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    const auto slash = line.find('/');
+    if (slash == std::string::npos) continue;
+    const std::string path = line.substr(slash);
+    const bool blas = path.find("libblas") != std::string::npos ||
+                      path.find("libopenblas") != std::string::npos ||
+                      path.find("libmkl") != std::string::npos;
+    if (!blas) continue;
+    char resolved[PATH_MAX];
+    info.library_path = realpath(path.c_str(), resolved) ? resolved : path;
+    break;
+  }
+  const std::string& p = info.library_path;
+  if (p.find("openblas") != std::string::npos) {
+    info.vendor = "OpenBLAS";
+  } else if (p.find("mkl") != std::string::npos) {
+    info.vendor = "MKL";
+  } else if (p.find("/blas/") != std::string::npos || p.find("libblas.so") != std::string::npos) {
+    info.vendor = "reference";
+    info.is_reference = true;
+  } else {
+    info.vendor = p.empty() ? "none found" : "unknown";
+  }
+  using ConfigFn = char* (*)();
+  if (auto fn = reinterpret_cast<ConfigFn>(dlsym(RTLD_DEFAULT, "openblas_get_config"))) {
+    info.config = fn();
+    info.vendor = "OpenBLAS";
+    info.is_reference = false;
+  }
+  return info;
+}
+
+double measure_gemm_gflops(int m, int k, int n, double seconds) {
+  torch::NoGradGuard no_grad;
+  torch::Tensor a = torch::randn({m, k});
+  torch::Tensor b = torch::randn({k, n});
+  torch::Tensor c = torch::empty({m, n});
+  for (int i = 0; i < 3; ++i) torch::mm_out(c, a, b);
+  int64_t reps = 0;
+  const auto start = std::chrono::steady_clock::now();
+  double elapsed = 0;
+  while (elapsed < seconds) {
+    for (int i = 0; i < 10; ++i) torch::mm_out(c, a, b);
+    reps += 10;
+    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  return 2.0 * m * k * n * reps / elapsed / 1e9;
+}
+
+}  // namespace tarmac

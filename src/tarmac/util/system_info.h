@@ -1,0 +1,26 @@
+// Facts about the running process that decide speed: library versions, thread settings and which
+// BLAS library LibTorch actually calls.
+#ifndef TARMAC_UTIL_SYSTEM_INFO_H_
+#define TARMAC_UTIL_SYSTEM_INFO_H_
+
+#include <string>
+
+namespace tarmac {
+
+struct BlasInfo {
+  std::string library_path;  // resolved path of the loaded BLAS shared object ("" if none found)
+  std::string vendor;        // "OpenBLAS", "reference", "MKL" or "unknown"
+  std::string config;        // OpenBLAS build configuration, when available
+  bool is_reference = false; // the slow netlib reference BLAS
+};
+
+// Forces LibTorch to call BLAS once, then inspects the libraries mapped into this process.
+BlasInfo detect_blas();
+
+// Single-precision matrix multiply throughput in GFLOP/s at [m x k] * [k x n], measured for about
+// `seconds` seconds with the current LibTorch thread setting.
+double measure_gemm_gflops(int m, int k, int n, double seconds);
+
+}  // namespace tarmac
+
+#endif  // TARMAC_UTIL_SYSTEM_INFO_H_
