@@ -23,7 +23,8 @@ find_package(Threads REQUIRED)
 file(GLOB TARMAC_ENV_SOURCES CONFIGURE_DEPENDS src/tarmac/envs/*.cpp src/tarmac/util/*.cpp)
 # Everything else: models, training, evaluation, visualisation.
 file(GLOB TARMAC_NN_SOURCES CONFIGURE_DEPENDS
-  src/tarmac/models/*.cpp src/tarmac/train/*.cpp src/tarmac/eval/*.cpp src/tarmac/viz/*.cpp)
+  src/tarmac/models/*.cpp src/tarmac/train/*.cpp src/tarmac/eval/*.cpp src/tarmac/viz/*.cpp
+  src/tarmac/bench/*.cpp)
 
 add_library(tarmac STATIC ${TARMAC_ENV_SOURCES} ${TARMAC_NN_SOURCES})
 target_include_directories(tarmac PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -142,7 +142,7 @@ TEST(MeanComm, AveragesAliveValuesSelfIncluded) {
   EXPECT_NEAR(out.message[0][0][0].item<double>(), 3.0, 1e-6);
   EXPECT_NEAR(out.message[0][1][0].item<double>(), 3.0, 1e-6);
   EXPECT_EQ(out.message[0][2][0].item<float>(), 0.f);
-  EXPECT_NEAR(out.weights[0][0][1].item<double>(), 0.5, 1e-6);
+  EXPECT_NEAR(out.weights[0][0][0][1].item<double>(), 0.5, 1e-6);
 }
 
 TEST(CommNetComm, AveragesOtherAgentsThroughLinearMap) {
@@ -156,7 +156,7 @@ TEST(CommNetComm, AveragesOtherAgentsThroughLinearMap) {
   EXPECT_NEAR(out.message[0][0][1].item<double>(), 7.0, 1e-5);
   // Agent 2 hears agents 0 and 1: (2, 3) -> (5, 3).
   EXPECT_NEAR(out.message[0][2][0].item<double>(), 5.0, 1e-5);
-  EXPECT_EQ(out.weights[0][1][1].item<float>(), 0.f);  // no self
+  EXPECT_EQ(out.weights[0][0][1][1].item<float>(), 0.f);  // no self
   EXPECT_EQ(out.message[0][3].abs().sum().item<float>(), 0.f);
 }
 

@@ -16,7 +16,13 @@ train:
   lr: 0.0007
   rmsprop_alpha: 0.99
   gamma: 0.99
-  entropy_coef: 0.01
+  # The paper's constant 0.01 collapses the policy to always-gas within ~50 updates here (measured:
+  # success stays at the all-gas 28% on easy); a high bonus annealed to 0.01 keeps exploring until
+  # the agents have learnt when to brake. Advantages are normalised per batch, so the bonus is
+  # relative to unit-variance advantages.
+  normalize_advantages: true
+  entropy_coef: 0.3
+  entropy_coef_final: 0.01
   log_interval: 50
   checkpoint_interval: 200
 eval:

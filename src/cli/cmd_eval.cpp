@@ -6,6 +6,7 @@
 #include "tarmac/eval/evaluate.h"
 #include "tarmac/train/checkpoint.h"
 #include "tarmac/train/config.h"
+#include "tarmac/util/system_info.h"
 
 namespace tarmac::cli {
 
@@ -17,23 +18,23 @@ void add_eval_command(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   auto greedy = std::make_shared<bool>(false);
   auto num_envs = std::make_shared<int>(100);
-  auto threads = std::make_shared<int>(1);
+  auto threads = std::make_shared<int>(2);
   cmd->add_option("--checkpoint", *ckpt, "checkpoint file (carries its config)")->required();
   cmd->add_option("--episodes", *episodes, "number of episodes")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", *seed, "evaluation seed")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->add_flag("--greedy", *greedy, "take the most likely action instead of sampling");
   cmd->add_option("--num-envs", *num_envs, "parallel environments")->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", *threads, "intra-op threads")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", *threads, "batches evaluated at once (results do not depend on it)")->check(CLI::PositiveNumber);
   cmd->callback([=] {
-    at::set_num_threads(*threads);
+    set_compute_threads(1);
     CheckpointMeta meta = read_checkpoint_meta(*ckpt);
     Config config = Config::from_yaml(meta.config_yaml, *ckpt);
     auto probe = make_env(config.env_name(), config.env(), 1);
     Policy policy(config.policy_options(probe->spec()));
     load_checkpoint(*ckpt, policy, nullptr);
     EvalResult r = evaluate(policy, config, *episodes, static_cast<uint64_t>(*seed), *greedy,
-                            *num_envs);
+                            *num_envs, *threads);
     if (*json) {
       std::printf("%s\n", eval_result_json(r).c_str());
     } else {

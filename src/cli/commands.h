@@ -13,6 +13,9 @@ void add_train_command(CLI::App& app);
 // `tarmac eval --checkpoint FILE --episodes N --seed S [--json]`.
 void add_eval_command(CLI::App& app);
 
+// `tarmac bench [--json] [--quick]`.
+void add_bench_command(CLI::App& app);
+
 }  // namespace tarmac::cli
 
 #endif  // TARMAC_CLI_COMMANDS_H_

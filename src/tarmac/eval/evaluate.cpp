@@ -1,11 +1,13 @@
 #include "tarmac/eval/evaluate.h"
 
 #include <algorithm>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
 #include "tarmac/envs/registry.h"
 #include "tarmac/train/rollout.h"
+#include "tarmac/util/parallel.h"
 #include "tarmac/util/rng.h"
 
 namespace tarmac {
@@ -16,21 +18,26 @@ uint64_t eval_episode_seed(uint64_t seed, uint64_t index) {
 }
 
 EvalResult evaluate(Policy& policy, const Config& config, int episodes, uint64_t seed,
-                    bool greedy, int num_envs) {
-  EvalResult result;
-  policy->eval();
+                    bool greedy, int num_envs, int threads) {
+  struct Batch {
+    std::vector<double> metric_sums;
+    double reward = 0, length = 0;
+  };
+  const int batches = (episodes + num_envs - 1) / num_envs;
+  std::vector<Batch> out(batches);
   std::vector<std::string> names;
-  std::vector<double> sums;
-  int success_index = -1;
-  for (int start = 0; start < episodes; start += num_envs) {
+  {
+    auto probe = make_env(config.env_name(), config.env(), 1);
+    names = probe->episode_metric_names();
+  }
+  parallel_for(batches, threads, [&](int b) {
+    at::set_num_threads(1);
+    torch::NoGradGuard no_grad;
+    const int start = b * num_envs;
     const int batch = std::min(num_envs, episodes - start);
     auto env = make_env(config.env_name(), config.env(), batch);
-    if (names.empty()) {
-      names = env->episode_metric_names();
-      sums.assign(names.size(), 0.0);
-      auto it = std::find(names.begin(), names.end(), "success");
-      if (it != names.end()) success_index = static_cast<int>(it - names.begin());
-    }
+    // Evaluate at the final curriculum stage, not at its easy start.
+    env->set_epoch(std::numeric_limits<int>::max());
     std::vector<Rng> rngs;
     for (int e = 0; e < batch; ++e) {
       const uint64_t s = eval_episode_seed(seed, start + e);
@@ -38,21 +45,30 @@ EvalResult evaluate(Policy& policy, const Config& config, int episodes, uint64_t
       rngs.emplace_back(derive_seed(s, 1));
     }
     Rollout r = collect_rollout(policy, *env, rngs, greedy, /*with_grad=*/false);
+    Batch& res = out[b];
+    res.metric_sums.assign(names.size(), 0.0);
     std::vector<float> m(names.size());
     for (int e = 0; e < batch; ++e) {
       env->episode_metrics(e, m.data());
-      for (size_t j = 0; j < m.size(); ++j) sums[j] += m[j];
-      result.mean_reward += r.episode_reward[e];
-      result.mean_episode_length += env->steps(e);
+      for (size_t j = 0; j < m.size(); ++j) res.metric_sums[j] += m[j];
+      res.reward += r.episode_reward[e];
+      res.length += env->steps(e);
     }
-    result.episodes += batch;
+  });
+  EvalResult result;
+  result.episodes = std::max(0, episodes);
+  std::vector<double> sums(names.size(), 0.0);
+  for (const Batch& b : out) {  // batch order, so the sums do not depend on the thread count
+    for (size_t j = 0; j < sums.size(); ++j) sums[j] += b.metric_sums[j];
+    result.mean_reward += b.reward;
+    result.mean_episode_length += b.length;
   }
-  policy->train();
   if (result.episodes > 0) {
     result.mean_reward /= result.episodes;
     result.mean_episode_length /= result.episodes;
     for (size_t j = 0; j < names.size(); ++j) result.env_metrics[names[j]] = sums[j] / result.episodes;
-    if (success_index >= 0) result.success_rate = result.env_metrics["success"];
+    auto it = result.env_metrics.find("success");
+    if (it != result.env_metrics.end()) result.success_rate = it->second;
   }
   return result;
 }

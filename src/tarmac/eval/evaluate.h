@@ -25,10 +25,11 @@ struct EvalResult {
 // are derived from it); never equal to a training episode's seed in practice.
 uint64_t eval_episode_seed(uint64_t seed, uint64_t index);
 
-// Runs `episodes` episodes of the config's environment with `policy`, `num_envs` at a time.
-// Episode k depends only on (seed, k), so results do not depend on num_envs or threads.
+// Runs `episodes` episodes of the config's environment with `policy`, `num_envs` at a time, up
+// to `threads` batches at once. Episode k depends only on (seed, k), so results do not depend on
+// num_envs or threads.
 EvalResult evaluate(Policy& policy, const Config& config, int episodes, uint64_t seed,
-                    bool greedy, int num_envs);
+                    bool greedy, int num_envs, int threads = 2);
 
 // The result as one JSON object (success_rate, mean_reward, mean_episode_length, episodes, ...).
 std::string eval_result_json(const EvalResult& r);

@@ -59,20 +59,23 @@ CheckpointMeta read_checkpoint_meta(const std::string& path) {
   open_archive(path, &archive);
   CheckpointMeta meta;
   try {
-    torch::Tensor t;
-    archive.read("format_version", t);
-    if (t.item<int64_t>() != kFormatVersion) {
+    // A fresh tensor per key: reading into a defined tensor tries to resize its storage.
+    auto read = [&](const char* key) {
+      torch::Tensor t;
+      archive.read(key, t);
+      return t;
+    };
+    const int64_t version = read("format_version").item<int64_t>();
+    if (version != kFormatVersion) {
       throw InputError("checkpoint '" + path + "' has unsupported format version " +
-                       std::to_string(t.item<int64_t>()));
+                       std::to_string(version));
     }
-    archive.read("update", t);
-    meta.update = t.item<int64_t>();
-    archive.read("env_steps", t);
-    meta.env_steps = t.item<int64_t>();
-    archive.read("config", t);
-    meta.config_yaml = tensor_string(t);
+    meta.update = read("update").item<int64_t>();
+    meta.env_steps = read("env_steps").item<int64_t>();
+    meta.config_yaml = tensor_string(read("config"));
   } catch (const c10::Error& e) {
-    throw InputError("checkpoint '" + path + "' is missing its metadata (not a tarmac checkpoint)");
+    throw InputError("checkpoint '" + path + "' is missing its metadata (not a tarmac checkpoint): " +
+                     std::string(e.what()).substr(0, 300));
   }
   return meta;
 }
@@ -83,7 +86,20 @@ void load_checkpoint(const std::string& path, Policy& policy, torch::optim::Opti
   try {
     torch::serialize::InputArchive model;
     archive.read("model", model);
+    // torch's load replaces tensors whatever their shape, so check shapes ourselves.
+    std::vector<std::pair<std::string, std::vector<int64_t>>> expected;
+    for (const auto& p : policy->named_parameters()) {
+      expected.emplace_back(p.key(), p.value().sizes().vec());
+    }
     policy->load(model);
+    size_t i = 0;
+    for (const auto& p : policy->named_parameters()) {
+      if (p.value().sizes().vec() != expected[i].second) {
+        throw InputError("checkpoint '" + path + "' does not match the model of its config: "
+                         "parameter '" + p.key() + "' has another shape");
+      }
+      ++i;
+    }
     if (optimizer != nullptr) {
       torch::serialize::InputArchive optim;
       archive.read("optimizer", optim);

@@ -30,6 +30,8 @@ std::vector<ParamDef> main_defs() {
       {"train.rmsprop_eps", T::kDouble, "1e-05", "RMSProp epsilon", 0, 1},
       {"train.gamma", T::kDouble, "0.99", "discount factor", 0, 1},
       {"train.entropy_coef", T::kDouble, "0.01", "entropy regularisation coefficient", 0, 100},
+      {"train.entropy_coef_final", T::kDouble, "-1",
+       "entropy coefficient at the last update, reached linearly (-1: constant)", -1, 100},
       {"train.value_coef", T::kDouble, "0.5", "weight of the critic loss", 0, 100},
       {"train.critic_detach", T::kBool, "true",
        "the critic reads the agents' hidden states without sending gradients into the policy"},
@@ -37,7 +39,9 @@ std::vector<ParamDef> main_defs() {
        "scale advantages to zero mean and unit variance over the alive agent-steps of a batch"},
       {"train.max_grad_norm", T::kDouble, "0.5", "gradient-norm clipping threshold (0: none)", 0, 1e9},
       {"train.bptt", T::kInt, "0", "truncated BPTT length in steps (0: whole episode)", 0, kMaxInt},
-      {"train.threads", T::kInt, "1", "intra-op threads (results do not depend on it)", 1, 256},
+      {"train.shards", T::kInt, "2",
+       "fixed slices of the batch whose gradients are summed in order (part of the result)", 1, 4096},
+      {"train.threads", T::kInt, "2", "slices processed at once (results do not depend on it)", 1, 256},
       {"train.log_interval", T::kInt, "50", "updates between metric rows", 1, kMaxInt},
       {"train.checkpoint_interval", T::kInt, "200", "updates between checkpoints", 1, kMaxInt},
       {"eval.episodes", T::kInt, "1000", "episodes of the final evaluation after training (0: skip)", 0, kMaxInt},
@@ -65,7 +69,11 @@ void Config::set(const std::string& key, const std::string& value) {
     return;
   }
   if (key.rfind("env.", 0) == 0) {
-    env_.set(key.substr(4), value);
+    try {
+      env_.set(key.substr(4), value);
+    } catch (const InputError& e) {
+      throw InputError("config key '" + key + "': " + e.what());
+    }
     return;
   }
   main_.set(key, value);
@@ -102,7 +110,11 @@ Config Config::from_yaml(const std::string& text, const std::string& origin,
   if (!root.IsMap()) throw InputError(origin + ": top level must be a mapping");
   // The environment's name decides which env keys exist, so read it first.
   if (root["env"] && root["env"].IsMap() && root["env"]["name"]) {
-    config.set("env.name", scalar_text(root["env"]["name"], "env.name", origin));
+    try {
+      config.set("env.name", scalar_text(root["env"]["name"], "env.name", origin));
+    } catch (const InputError& e) {
+      throw InputError(origin + ": " + e.what());
+    }
   }
   for (const auto& top : root) {
     const std::string section = top.first.as<std::string>();

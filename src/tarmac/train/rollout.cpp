@@ -44,17 +44,21 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env, std::vector<Rng>& actio
       fresh[k] = env.spawned()[k] ? 0.f : 1.f;
     }
     torch::Tensor alive_t = torch::from_blob(alive.data(), {e_count, n}, torch::kFloat32).clone();
-    // A new agent in a reused slot must not inherit its predecessor's memory or messages.
-    torch::Tensor keep = torch::from_blob(fresh.data(), {e_count, n, 1}, torch::kFloat32).clone();
     if (bptt > 0 && t > 0 && t % bptt == 0) {
       state.h = state.h.detach();
       state.message = state.message.detach();
     }
-    state.h = state.h * keep;
-    state.message = state.message * keep;
+    // A new agent in a reused slot must not inherit its predecessor's memory or messages.
+    if (std::find(fresh.begin(), fresh.end(), 0.f) != fresh.end()) {
+      torch::Tensor keep =
+          torch::from_blob(fresh.data(), {e_count, n, 1}, torch::kFloat32).clone();
+      state.h = state.h * keep;
+      state.message = state.message * keep;
+    }
     PolicyStep out = policy->step(observation_tensors(env), alive_t, state);
     torch::Tensor log_p = torch::log_softmax(out.logits, 2);
-    torch::Tensor probs = log_p.detach().exp().contiguous();
+    torch::Tensor p_t = log_p.exp();
+    torch::Tensor probs = p_t.detach().contiguous();
     const float* p = probs.data_ptr<float>();
     for (int e = 0; e < e_count; ++e) {
       for (int i = 0; i < n; ++i) {
@@ -80,7 +84,7 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env, std::vector<Rng>& actio
     torch::Tensor a_t =
         torch::from_blob(actions.data(), {e_count, n}, torch::kInt32).to(torch::kInt64);
     r.log_prob.push_back(log_p.gather(2, a_t.unsqueeze(2)).squeeze(2));
-    r.entropy.push_back(-(log_p.exp() * log_p).sum(2));
+    r.entropy.push_back(-(p_t * log_p).sum(2));
     r.hidden.push_back(out.next.h);
     for (size_t k = 0; k < agents; ++k) r.actions.push_back(actions[k]);
     r.alive.insert(r.alive.end(), alive.begin(), alive.end());

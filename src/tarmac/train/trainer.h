@@ -2,7 +2,9 @@
 // each of B parallel environments, computes per-agent discounted returns, and takes one RMSProp
 // step on policy-gradient, entropy and centralized-critic losses, all masked to the agents that
 // acted. All randomness of update u derives from (seed, u), so a resumed run repeats an
-// uninterrupted one exactly.
+// uninterrupted one exactly. The batch is cut into `train.shards` fixed slices whose gradients are
+// computed separately and summed in slice order; `train.threads` only decides how many slices run
+// at once, so results do not depend on it.
 #ifndef TARMAC_TRAIN_TRAINER_H_
 #define TARMAC_TRAIN_TRAINER_H_
 
@@ -34,13 +36,18 @@ class Trainer {
   // run in out_dir is replaced. `progress` prints a line per log interval to stderr.
   Trainer(const Config& config, const std::string& out_dir, bool resume, bool progress = true);
 
-  // Trains until train.updates updates are done (or `stop` becomes true, after which the current
-  // update finishes and a checkpoint is written), then runs the final evaluation if configured.
-  // Returns true when training completed.
+  // Trains until train.updates updates are done, then runs the final evaluation if configured.
+  // When `stop` becomes true the current update finishes and training returns false; the last
+  // checkpoint (always on a log boundary) is where --resume continues. Returns true when training
+  // completed.
   bool run(const std::atomic<bool>* stop = nullptr);
 
   // One update on the episodes of update number `update` (exposed for tests and benchmarks).
   UpdateStats train_update(int64_t update);
+
+  // Entropy coefficient at `update`: train.entropy_coef, annealed linearly to
+  // train.entropy_coef_final over the run when that is set.
+  double entropy_coef(int64_t update) const;
 
   Policy& policy() { return policy_; }
   const Config& config() const { return config_; }
@@ -48,10 +55,26 @@ class Trainer {
  private:
   void save(int64_t update);
 
+  // A fixed slice of the batch: its environments, and what its rollout left for the backward pass.
+  struct Shard {
+    std::unique_ptr<BatchedEnv> env;
+    int env_offset = 0;  // global index of its first environment (seeds depend on it)
+    torch::Tensor log_prob, entropy, value, advantage, ret, alive;
+    double count = 0, adv_sum = 0, adv_sq_sum = 0;
+    std::vector<torch::Tensor> grads;
+    UpdateStats stats;
+  };
+  // Rollout, returns and critic of shard `index` for update `update`.
+  void shard_forward(int index, int64_t update);
+  // Loss of shard `index` with batch-wide normalisers, and its parameter gradients.
+  void shard_backward(int index, double count, double adv_mean, double adv_std,
+                      double entropy_coef);
+
   Config config_;
   std::string out_dir_;
   bool progress_;
-  std::unique_ptr<BatchedEnv> env_;
+  std::vector<Shard> shards_;
+  std::vector<torch::Tensor> params_;
   Policy policy_{nullptr};
   std::unique_ptr<torch::optim::RMSprop> optimizer_;
   int64_t start_update_ = 0;

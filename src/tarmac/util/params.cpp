@@ -65,7 +65,7 @@ void Params::set(const std::string& key, const std::string& value) {
     case ParamType::kDouble: {
       double v;
       if (!parse_number(value, d.type == ParamType::kInt, &v)) fail("expected " + type_name(d.type));
-      if (v < d.min || v > d.max) {
+      if (!(v >= d.min && v <= d.max)) {  // also rejects NaN
         std::ostringstream os;
         os << "must be in [" << d.min << ", " << d.max << "]";
         fail(os.str());

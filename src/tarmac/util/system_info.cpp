@@ -52,6 +52,14 @@ BlasInfo detect_blas() {
   return info;
 }
 
+void set_compute_threads(int threads) {
+  at::set_num_threads(threads);
+  using SetFn = void (*)(int);
+  if (auto fn = reinterpret_cast<SetFn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) {
+    fn(threads);
+  }
+}
+
 double measure_gemm_gflops(int m, int k, int n, double seconds) {
   torch::NoGradGuard no_grad;
   torch::Tensor a = torch::randn({m, k});

@@ -17,6 +17,10 @@ struct BlasInfo {
 // Forces LibTorch to call BLAS once, then inspects the libraries mapped into this process.
 BlasInfo detect_blas();
 
+// Sets the threads of LibTorch's intra-op pool and of OpenBLAS together; OpenBLAS otherwise keeps
+// its own pool sized to the machine, which oversubscribes the cores when runs share a machine.
+void set_compute_threads(int threads);
+
 // Single-precision matrix multiply throughput in GFLOP/s at [m x k] * [k x n], measured for about
 // `seconds` seconds with the current LibTorch thread setting.
 double measure_gemm_gflops(int m, int k, int n, double seconds);

@@ -1,0 +1,436 @@
+// Reproducibility of training and evaluation on the tiny config: same seed,
+// same metrics and weights; thread count and evaluation batching change
+// nothing; a stopped and resumed run ends exactly like an uninterrupted one.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tarmac/envs/registry.h"
+#include "tarmac/eval/evaluate.h"
+#include "tarmac/train/checkpoint.h"
+#include "tarmac/train/config.h"
+#include "tarmac/train/trainer.h"
+
+namespace tarmac {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kTinyPath =
+    std::string(TARMAC_SOURCE_DIR) + "/configs/test/tiny.yaml";
+const std::vector<std::string> kTimingColumns = {
+    "wall_time_s", "env_steps_per_s", "agent_steps_per_s"};
+
+Config tiny(const std::vector<std::string>& overrides = {}) {
+  return Config::load(kTinyPath, overrides);
+}
+
+// A fresh directory for the current test, removed afterwards.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::path(::testing::TempDir()) /
+            (std::string("tarmac_") + info->test_suite_name() + "_" +
+             info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  // A path inside the directory (not created).
+  std::string sub(const std::string& name) const {
+    return (path_ / name).string();
+  }
+
+ private:
+  fs::path path_;
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, sep)) out.push_back(field);
+  return out;
+}
+
+// The rows of metrics.csv in `dir` without the timing columns, each as its text
+// (the numbers as printed, so equality is exact). Fails the test if the file or
+// a timing column is missing.
+std::vector<std::string> deterministic_rows(const std::string& dir) {
+  std::ifstream in(dir + "/metrics.csv");
+  EXPECT_TRUE(in.good()) << "no metrics.csv in " << dir;
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line, ',');
+  std::vector<bool> timing(header.size(), false);
+  int found = 0;
+  for (size_t i = 0; i < header.size(); ++i) {
+    for (const auto& t : kTimingColumns) {
+      if (header[i] == t) {
+        timing[i] = true;
+        ++found;
+      }
+    }
+  }
+  EXPECT_EQ(found, static_cast<int>(kTimingColumns.size()))
+      << "header: " << line;
+  std::vector<std::string> rows = {line};
+  while (std::getline(in, line)) {
+    const std::vector<std::string> fields = split(line, ',');
+    EXPECT_EQ(fields.size(), header.size()) << line;
+    std::string kept;
+    for (size_t i = 0; i < fields.size() && i < header.size(); ++i) {
+      if (!timing[i]) kept += fields[i] + ",";
+    }
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+// The lines of metrics.jsonl in `dir` without the timing keys.
+std::vector<std::string> deterministic_json_rows(const std::string& dir) {
+  std::ifstream in(dir + "/metrics.jsonl");
+  EXPECT_TRUE(in.good()) << "no metrics.jsonl in " << dir;
+  std::vector<std::string> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    nlohmann::json j = nlohmann::json::parse(line);
+    for (const auto& t : kTimingColumns) {
+      EXPECT_TRUE(j.contains(t)) << line;
+      j.erase(t);
+    }
+    rows.push_back(j.dump());
+  }
+  return rows;
+}
+
+// The parameters stored in `dir`/checkpoint.pt, by name.
+std::map<std::string, torch::Tensor> checkpoint_parameters(
+    const std::string& dir) {
+  const std::string path = dir + "/checkpoint.pt";
+  const Config config =
+      Config::from_yaml(read_checkpoint_meta(path).config_yaml, path);
+  auto probe = make_env(config.env_name(), config.env(), 1);
+  Policy policy(config.policy_options(probe->spec()));
+  load_checkpoint(path, policy, nullptr);
+  std::map<std::string, torch::Tensor> params;
+  for (const auto& p : policy->named_parameters())
+    params[p.key()] = p.value().detach().clone();
+  return params;
+}
+
+::testing::AssertionResult same_parameters(const std::string& dir_a,
+                                           const std::string& dir_b) {
+  const auto a = checkpoint_parameters(dir_a);
+  const auto b = checkpoint_parameters(dir_b);
+  if (a.size() != b.size())
+    return ::testing::AssertionFailure() << "parameter counts differ";
+  for (const auto& kv : a) {
+    auto it = b.find(kv.first);
+    if (it == b.end())
+      return ::testing::AssertionFailure() << "missing " << kv.first;
+    if (!torch::equal(kv.second, it->second)) {
+      return ::testing::AssertionFailure()
+             << "parameter " << kv.first << " differs";
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+void train(const Config& config, const std::string& dir) {
+  Trainer trainer(config, dir, /*resume=*/false, /*progress=*/false);
+  ASSERT_TRUE(trainer.run());
+}
+
+void resume(const std::string& dir) {
+  Trainer trainer(Config(), dir, /*resume=*/true, /*progress=*/false);
+  ASSERT_TRUE(trainer.run());
+}
+
+// Number of complete data lines (after the header) in a CSV file that may be
+// being written.
+int data_rows(const std::string& path) {
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)),
+                         std::istreambuf_iterator<char>());
+  int lines = 0;
+  for (char c : text) lines += c == '\n';
+  return lines > 0 ? lines - 1 : 0;
+}
+
+// Expects the run in `b` to have ended exactly like the run in `a`.
+void expect_same_run(const std::string& a, const std::string& b) {
+  const std::vector<std::string> rows_a = deterministic_rows(a);
+  EXPECT_EQ(rows_a, deterministic_rows(b));
+  EXPECT_EQ(deterministic_json_rows(a), deterministic_json_rows(b));
+  EXPECT_TRUE(same_parameters(a, b));
+  ASSERT_TRUE(fs::exists(a + "/final_eval.json"));
+  ASSERT_TRUE(fs::exists(b + "/final_eval.json"));
+  EXPECT_EQ(read_text(a + "/final_eval.json"),
+            read_text(b + "/final_eval.json"));
+  const CheckpointMeta meta_a = read_checkpoint_meta(a + "/checkpoint.pt");
+  const CheckpointMeta meta_b = read_checkpoint_meta(b + "/checkpoint.pt");
+  EXPECT_EQ(meta_a.update, meta_b.update);
+  EXPECT_EQ(meta_a.env_steps, meta_b.env_steps);
+}
+
+TEST(Determinism, SameSeedSameMetricsAndWeights) {
+  ScratchDir dir;
+  const Config config = tiny();
+  train(config, dir.sub("a"));
+  train(config, dir.sub("b"));
+  const std::vector<std::string> rows = deterministic_rows(dir.sub("a"));
+  EXPECT_EQ(rows.size(), 4u);  // header + updates 2, 4, 6
+  expect_same_run(dir.sub("a"), dir.sub("b"));
+  EXPECT_EQ(read_checkpoint_meta(dir.sub("a") + "/checkpoint.pt").update, 6);
+}
+
+TEST(Determinism, DifferentSeedDifferentMetrics) {
+  ScratchDir dir;
+  train(tiny(), dir.sub("a"));
+  train(tiny({"seed=8"}), dir.sub("b"));
+  const std::vector<std::string> a = deterministic_rows(dir.sub("a"));
+  const std::vector<std::string> b = deterministic_rows(dir.sub("b"));
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a[0], b[0]);  // same columns
+  for (size_t i = 1; i < a.size(); ++i) EXPECT_NE(a[i], b[i]) << "row " << i;
+  EXPECT_FALSE(same_parameters(dir.sub("a"), dir.sub("b")));
+}
+
+TEST(Determinism, ThreadCountDoesNotChangeResults) {
+  // Shorter than the other runs: two threads on a busy two-core machine are
+  // slow.
+  ScratchDir dir;
+  const std::vector<std::string> common = {"train.updates=4",
+                                           "eval.episodes=10"};
+  std::vector<std::string> one = common, two = common;
+  one.push_back("train.threads=1");
+  two.push_back("train.threads=2");
+  train(tiny(one), dir.sub("one"));
+  train(tiny(two), dir.sub("two"));
+  expect_same_run(dir.sub("one"), dir.sub("two"));
+}
+
+// A run stopped through the stop flag (as on SIGINT) and resumed ends exactly
+// like an uninterrupted run. The flag is raised by a watcher thread once the
+// run has logged two rows; the point where the trainer notices it varies, but
+// any point must give the same final result. Checkpoints come every 2 updates
+// and rows every update, so the stopped run may have logged rows beyond its
+// checkpoint, which the resumed run must replace.
+TEST(Determinism, StoppedAndResumedRunMatchesUninterruptedRun) {
+  ScratchDir dir;
+  const Config config =
+      tiny({"train.updates=12", "train.log_interval=1",
+            "train.checkpoint_interval=2", "eval.episodes=10"});
+  train(config, dir.sub("a"));
+
+  const std::string b = dir.sub("b");
+  bool stopped = false;
+  // The watcher is nearly always in time; a run that finished before it reacted
+  // is repeated.
+  for (int attempt = 0; attempt < 5 && !stopped; ++attempt) {
+    fs::remove_all(b);
+    std::atomic<bool> stop{false};
+    std::atomic<bool> finished{false};
+    std::thread watcher([&] {
+      while (!finished.load()) {
+        if (data_rows(b + "/metrics.csv") >= 2) {
+          stop.store(true);
+          return;
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+      }
+    });
+    bool completed = false;
+    {
+      Trainer trainer(config, b, /*resume=*/false, /*progress=*/false);
+      completed = trainer.run(&stop);
+    }
+    finished.store(true);
+    watcher.join();
+    stopped = !completed;
+    ::testing::Test::RecordProperty("attempts", attempt + 1);
+  }
+  ASSERT_TRUE(stopped)
+      << "the run never stopped early; the test did not exercise resuming";
+  EXPECT_FALSE(fs::exists(b + "/final_eval.json"));
+  const int64_t stopped_at = read_checkpoint_meta(b + "/checkpoint.pt").update;
+  EXPECT_GE(stopped_at, 2);
+  EXPECT_LT(stopped_at, 12);
+  ::testing::Test::RecordProperty("stopped_at_update",
+                                  static_cast<int>(stopped_at));
+
+  resume(b);
+  expect_same_run(dir.sub("a"), b);
+}
+
+// Deterministic variant of the test above: the run is cut at update 4 by
+// running a 4-update config and then rewriting the checkpoint's stored config
+// to the 6-update one, as if a 6-update run had been stopped there. A metrics
+// row for update 5, logged after the checkpoint, is added to check that
+// resuming replaces it.
+TEST(Determinism, ResumeFromMidRunCheckpointMatchesUninterruptedRun) {
+  ScratchDir dir;
+  const std::vector<std::string> common = {"train.log_interval=1",
+                                           "train.checkpoint_interval=2"};
+  const Config full = tiny(common);
+  std::vector<std::string> cut_overrides = common;
+  cut_overrides.push_back("train.updates=4");
+  // The cut run must repeat the first 4 updates of the full one, so nothing may
+  // depend on train.updates before the end (an annealed entropy coefficient
+  // would).
+  if (full.main().has("train.entropy_coef_final")) {
+    ASSERT_LT(full.get_double("train.entropy_coef_final"), 0);
+  }
+  train(full, dir.sub("a"));
+  const std::string b = dir.sub("b");
+  train(tiny(cut_overrides), b);
+
+  const std::string ckpt = b + "/checkpoint.pt";
+  CheckpointMeta meta = read_checkpoint_meta(ckpt);
+  ASSERT_EQ(meta.update, 4);
+  {
+    auto probe = make_env(full.env_name(), full.env(), 1);
+    Policy policy(full.policy_options(probe->spec()));
+    torch::optim::RMSprop optimizer(
+        policy->parameters(),
+        torch::optim::RMSpropOptions(full.get_double("train.lr"))
+            .alpha(full.get_double("train.rmsprop_alpha"))
+            .eps(full.get_double("train.rmsprop_eps")));
+    load_checkpoint(ckpt, policy, &optimizer);
+    meta.config_yaml = full.to_yaml();
+    save_checkpoint(ckpt, policy, &optimizer, meta);
+  }
+  fs::remove(b + "/final_eval.json");
+  // A stale row for update 5, in both logs.
+  {
+    std::vector<std::string> csv = split(read_text(b + "/metrics.csv"), '\n');
+    std::vector<std::string> fields = split(csv.back(), ',');
+    ASSERT_EQ(fields[0], "4");
+    fields[0] = "5";
+    std::ofstream out(b + "/metrics.csv", std::ios::app);
+    for (size_t i = 0; i < fields.size(); ++i)
+      out << (i ? "," : "") << fields[i];
+    out << "\n";
+    std::vector<std::string> jsonl =
+        split(read_text(b + "/metrics.jsonl"), '\n');
+    nlohmann::ordered_json row = nlohmann::ordered_json::parse(jsonl.back());
+    row["update"] = 5;
+    std::ofstream json_out(b + "/metrics.jsonl", std::ios::app);
+    json_out << row.dump() << "\n";
+  }
+  ASSERT_EQ(data_rows(b + "/metrics.csv"), 5);
+
+  resume(b);
+  expect_same_run(dir.sub("a"), b);
+  EXPECT_EQ(data_rows(b + "/metrics.csv"), 6);
+}
+
+TEST(Determinism, ResumingACompletedRunChangesNothing) {
+  ScratchDir dir;
+  const std::string a = dir.sub("a");
+  train(tiny(), a);
+  const std::vector<std::string> rows = deterministic_rows(a);
+  const std::string eval = read_text(a + "/final_eval.json");
+  Trainer trainer(Config(), a, /*resume=*/true, /*progress=*/false);
+  EXPECT_TRUE(trainer.run());
+  EXPECT_EQ(deterministic_rows(a), rows);
+  EXPECT_EQ(read_text(a + "/final_eval.json"), eval);
+}
+
+// A new (non-resumed) run in the directory of an earlier one must not leave
+// that run's checkpoint and final evaluation behind: a later --resume would
+// continue the old run under the new run's metrics, and final_eval.json would
+// describe the old run. The Trainer constructor does not remove them
+// (src/tarmac/train/trainer.cpp); see the report. Enable once it does.
+TEST(Determinism, FreshRunReplacesPreviousRun) {
+  ScratchDir dir;
+  const std::string run = dir.sub("run");
+  train(tiny(), run);
+  ASSERT_TRUE(fs::exists(run + "/checkpoint.pt"));
+  const std::atomic<bool> stop{true};  // stopped before its first update
+  Trainer trainer(tiny({"seed=9"}), run, /*resume=*/false, /*progress=*/false);
+  EXPECT_FALSE(trainer.run(&stop));
+  EXPECT_FALSE(fs::exists(run + "/final_eval.json"));
+  EXPECT_FALSE(fs::exists(run + "/checkpoint.pt"));
+}
+
+class EvaluationTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    train(tiny({"eval.episodes=0"}), dir_.sub("run"));
+    const std::string path = dir_.sub("run") + "/checkpoint.pt";
+    config_ = Config::from_yaml(read_checkpoint_meta(path).config_yaml, path);
+    auto probe = make_env(config_.env_name(), config_.env(), 1);
+    policy_ = Policy(config_.policy_options(probe->spec()));
+    load_checkpoint(path, policy_, nullptr);
+  }
+
+  ScratchDir dir_;
+  Config config_;
+  Policy policy_{nullptr};
+};
+
+TEST_F(EvaluationTest, ResultsDoNotDependOnBatching) {
+  for (bool greedy : {false, true}) {
+    const EvalResult r7 = evaluate(policy_, config_, 20, 3, greedy, 7);
+    const EvalResult r20 = evaluate(policy_, config_, 20, 3, greedy, 20);
+    const EvalResult r1 = evaluate(policy_, config_, 20, 3, greedy, 1);
+    EXPECT_EQ(r7.episodes, 20);
+    EXPECT_EQ(r20.episodes, 20);
+    EXPECT_EQ(eval_result_json(r7), eval_result_json(r20))
+        << "greedy " << greedy;
+    EXPECT_EQ(eval_result_json(r1), eval_result_json(r20))
+        << "greedy " << greedy;
+    EXPECT_EQ(r7.mean_reward, r20.mean_reward);
+    EXPECT_EQ(r7.success_rate, r20.success_rate);
+    EXPECT_EQ(r7.mean_episode_length, r20.mean_episode_length);
+  }
+}
+
+TEST_F(EvaluationTest, SeedSelectsEpisodes) {
+  const EvalResult a = evaluate(policy_, config_, 20, 3, false, 10);
+  const EvalResult again = evaluate(policy_, config_, 20, 3, false, 10);
+  const EvalResult other = evaluate(policy_, config_, 20, 4, false, 10);
+  EXPECT_EQ(eval_result_json(a), eval_result_json(again));
+  EXPECT_NE(eval_result_json(a), eval_result_json(other));
+}
+
+// evaluate() builds fresh environments and never calls set_epoch, so an
+// arrival-rate curriculum stays at its starting rate p_arrive_min: a config
+// with a curriculum is evaluated on far easier episodes than the same config
+// without one (src/tarmac/eval/evaluate.cpp); see the report. Enable once
+// evaluation runs at the curriculum's final rate.
+TEST_F(EvaluationTest, CurriculumEvaluatesAtTargetArrivalRate) {
+  const Config target = tiny({"env.p_arrive=0.3"});
+  const Config curriculum =
+      tiny({"env.p_arrive=0.3", "env.p_arrive_min=0.05", "env.curr_end=10"});
+  EXPECT_EQ(eval_result_json(evaluate(policy_, curriculum, 20, 3, false, 10)),
+            eval_result_json(evaluate(policy_, target, 20, 3, false, 10)));
+}
+
+}  // namespace
+}  // namespace tarmac
