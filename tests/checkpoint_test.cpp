@@ -5,11 +5,10 @@
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>
-#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -18,66 +17,27 @@
 #include "tarmac/eval/evaluate.h"
 #include "tarmac/train/config.h"
 #include "tarmac/train/rollout.h"
-#include "tarmac/util/params.h"
+#include "test_util.h"
 
 namespace tarmac {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kTinyPath =
-    std::string(TARMAC_SOURCE_DIR) + "/configs/test/tiny.yaml";
+using testing_util::Contains;
+using testing_util::InputErrorMessage;
+using testing_util::MakePolicy;
+using testing_util::ReadFile;
+using testing_util::SameParameters;
+using testing_util::ScratchDir;
+using testing_util::ThrowsInputError;
+using testing_util::TinyConfig;
+using testing_util::WriteFile;
 
-::testing::AssertionResult Contains(const std::string& text,
-                                    const std::string& part) {
-  if (text.find(part) != std::string::npos)
-    return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << "\"" << text << "\" does not contain \"" << part << "\"";
-}
-
-// The message of the InputError raised by `fn`, or a marker when nothing (or
-// something else) was thrown.
-template <typename Fn>
-std::string input_error_message(Fn fn) {
-  try {
-    fn();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("<not an InputError: ") + e.what() + ">";
-  }
-  return "<no exception>";
-}
-
-// A fresh directory for the current test, removed afterwards.
-class ScratchDir {
- public:
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::path(::testing::TempDir()) /
-            (std::string("tarmac_") + info->test_suite_name() + "_" +
-             info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const {
-    return (path_ / name).string();
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
+// A newly initialised policy for `config`, its weights drawn from `seed`.
 Policy make_policy(const Config& config, uint64_t seed) {
   torch::manual_seed(seed);
-  auto probe = make_env(config.env_name(), config.env(), 1);
-  return Policy(config.policy_options(probe->spec()));
+  return MakePolicy(config);
 }
 
 std::unique_ptr<torch::optim::RMSprop> make_optimizer(Policy& policy) {
@@ -96,51 +56,12 @@ void optimizer_step(Policy& policy, torch::optim::Optimizer& optimizer) {
   optimizer.step();
 }
 
-// True when both policies have the same parameter and buffer names with equal
-// values.
-::testing::AssertionResult same_parameters(Policy& a, Policy& b) {
-  auto pa = a->named_parameters();
-  auto pb = b->named_parameters();
-  if (pa.size() != pb.size())
-    return ::testing::AssertionFailure() << "parameter counts differ";
-  for (const auto& p : pa) {
-    const torch::Tensor* q = pb.find(p.key());
-    if (q == nullptr)
-      return ::testing::AssertionFailure() << "missing " << p.key();
-    if (!p.value().sizes().equals(q->sizes()) || !torch::equal(p.value(), *q)) {
-      return ::testing::AssertionFailure()
-             << "parameter " << p.key() << " differs";
-    }
-  }
-  auto ba = a->named_buffers();
-  auto bb = b->named_buffers();
-  for (const auto& p : ba) {
-    const torch::Tensor* q = bb.find(p.key());
-    if (q == nullptr || !torch::equal(p.value(), *q)) {
-      return ::testing::AssertionFailure()
-             << "buffer " << p.key() << " differs";
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
-
 CheckpointMeta meta_for(const Config& config) {
   CheckpointMeta meta;
   meta.update = 4;
   meta.env_steps = 321;
   meta.config_yaml = config.to_yaml();
   return meta;
-}
-
-std::vector<char> read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::vector<char>(std::istreambuf_iterator<char>(in),
-                           std::istreambuf_iterator<char>());
-}
-
-void write_bytes(const std::string& path, const std::vector<char>& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 // Logits of one policy step on observations of a few environments after some
@@ -165,17 +86,50 @@ torch::Tensor step_logits(Policy& policy, const Config& config) {
   return out.logits;
 }
 
+// An archive holding only the parameters of `policy`, under "model".
+torch::serialize::OutputArchive model_only_archive(Policy& policy) {
+  torch::serialize::OutputArchive archive;
+  torch::serialize::OutputArchive model;
+  policy->save(model);
+  archive.write("model", model);
+  return archive;
+}
+
 class CheckpointTest : public ::testing::Test {
  protected:
-  Config config_ = Config::load(kTinyPath);
+  // Succeeds when reading the metadata of `path` is an InputError naming it.
+  static ::testing::AssertionResult meta_is_input_error(
+      const std::string& path) {
+    return ThrowsInputError([&] { read_checkpoint_meta(path); }, path);
+  }
+
+  // Succeeds when loading `path` into a fresh policy of `config` (restoring an
+  // optimizer too if `with_optimizer`) is an InputError naming it.
+  static ::testing::AssertionResult load_is_input_error(const std::string& path,
+                                                        const Config& config,
+                                                        bool with_optimizer) {
+    Policy target = make_policy(config, 2);
+    std::unique_ptr<torch::optim::RMSprop> optimizer;
+    if (with_optimizer) optimizer = make_optimizer(target);
+    return ThrowsInputError(
+        [&] { load_checkpoint(path, target, optimizer.get()); }, path);
+  }
+
+  // Saves a policy of config_ to path_ without optimizer state.
+  void save_without_optimizer() {
+    Policy policy = make_policy(config_, 1);
+    save_checkpoint(path_, policy, nullptr, meta_for(config_));
+  }
+
+  Config config_ = TinyConfig();
   ScratchDir dir_;
-  std::string path_ = dir_.file("checkpoint.pt");
+  std::string path_ = dir_.Sub("checkpoint.pt");
 };
 
 TEST_F(CheckpointTest, ParametersAndOutputsRoundTrip) {
   Policy saved = make_policy(config_, 1);
   Policy loaded = make_policy(config_, 2);
-  ASSERT_FALSE(same_parameters(saved, loaded))
+  ASSERT_FALSE(SameParameters(saved, loaded))
       << "different seeds should give different weights";
   ASSERT_FALSE(
       torch::equal(step_logits(saved, config_), step_logits(loaded, config_)));
@@ -183,7 +137,7 @@ TEST_F(CheckpointTest, ParametersAndOutputsRoundTrip) {
   save_checkpoint(path_, saved, nullptr, meta_for(config_));
   load_checkpoint(path_, loaded, nullptr);
 
-  EXPECT_TRUE(same_parameters(saved, loaded));
+  EXPECT_TRUE(SameParameters(saved, loaded));
   EXPECT_TRUE(
       torch::equal(step_logits(saved, config_), step_logits(loaded, config_)));
   const EvalResult a = evaluate(saved, config_, 6, 5, /*greedy=*/false, 3);
@@ -204,7 +158,7 @@ TEST_F(CheckpointTest, OptimizerStateRoundTrip) {
   auto resumed_opt = make_optimizer(resumed);
   load_checkpoint(path_, resumed, resumed_opt.get());
   optimizer_step(resumed, *resumed_opt);
-  EXPECT_TRUE(same_parameters(reference, resumed));
+  EXPECT_TRUE(SameParameters(reference, resumed));
 
   // Control: the same parameters with a fresh optimizer take a different step,
   // so the comparison above does depend on the restored state.
@@ -212,7 +166,7 @@ TEST_F(CheckpointTest, OptimizerStateRoundTrip) {
   auto fresh_opt = make_optimizer(fresh);
   load_checkpoint(path_, fresh, nullptr);
   optimizer_step(fresh, *fresh_opt);
-  EXPECT_FALSE(same_parameters(reference, fresh));
+  EXPECT_FALSE(SameParameters(reference, fresh));
 }
 
 TEST_F(CheckpointTest, MetadataRoundTrip) {
@@ -221,8 +175,7 @@ TEST_F(CheckpointTest, MetadataRoundTrip) {
   CheckpointMeta meta;
   meta.update = 123456;
   meta.env_steps = int64_t{5} << 33;  // does not fit in 32 bits
-  meta.config_yaml =
-      Config::load(kTinyPath, {"model.comm=mean", "seed=99"}).to_yaml();
+  meta.config_yaml = TinyConfig({"model.comm=mean", "seed=99"}).to_yaml();
   save_checkpoint(path_, policy, opt.get(), meta);
 
   const CheckpointMeta back = read_checkpoint_meta(path_);
@@ -251,103 +204,71 @@ TEST_F(CheckpointTest, OverwritesAtomicallyWithoutTemporaryFile) {
   EXPECT_EQ(read_checkpoint_meta(path_).update, 8);
   Policy loaded = make_policy(config_, 3);
   load_checkpoint(path_, loaded, nullptr);
-  EXPECT_TRUE(same_parameters(second, loaded));
+  EXPECT_TRUE(SameParameters(second, loaded));
 }
 
 TEST_F(CheckpointTest, MissingFileNamesPath) {
-  const std::string missing = dir_.file("no_such_checkpoint.pt");
-  Policy policy = make_policy(config_, 1);
-  EXPECT_TRUE(Contains(
-      input_error_message([&] { read_checkpoint_meta(missing); }), missing));
-  EXPECT_TRUE(Contains(
-      input_error_message([&] { load_checkpoint(missing, policy, nullptr); }),
-      missing));
+  const std::string missing = dir_.Sub("no_such_checkpoint.pt");
+  EXPECT_TRUE(meta_is_input_error(missing));
+  EXPECT_TRUE(load_is_input_error(missing, config_, /*with_optimizer=*/false));
 }
 
 TEST_F(CheckpointTest, GarbageFileIsInputError) {
   std::mt19937 gen(7);
-  std::vector<char> garbage(4096);
+  std::string garbage(4096, '\0');
   for (char& c : garbage) c = static_cast<char>(gen() & 0xff);
-  write_bytes(path_, garbage);
-  Policy policy = make_policy(config_, 1);
-  EXPECT_TRUE(Contains(
-      input_error_message([&] { read_checkpoint_meta(path_); }), path_));
-  EXPECT_TRUE(Contains(
-      input_error_message([&] { load_checkpoint(path_, policy, nullptr); }),
-      path_));
+  WriteFile(path_, garbage);
+  EXPECT_TRUE(meta_is_input_error(path_));
+  EXPECT_TRUE(load_is_input_error(path_, config_, /*with_optimizer=*/false));
 
-  write_bytes(path_, {});
-  EXPECT_TRUE(Contains(
-      input_error_message([&] { read_checkpoint_meta(path_); }), path_));
+  WriteFile(path_, "");
+  EXPECT_TRUE(meta_is_input_error(path_));
 }
 
 TEST_F(CheckpointTest, TruncatedFileIsInputError) {
   Policy policy = make_policy(config_, 1);
   auto opt = make_optimizer(policy);
   save_checkpoint(path_, policy, opt.get(), meta_for(config_));
-  const std::vector<char> bytes = read_bytes(path_);
+  const std::string bytes = ReadFile(path_);
   ASSERT_GT(bytes.size(), 1000u);
   for (size_t keep : {bytes.size() / 2, bytes.size() - 22, size_t{10}}) {
-    write_bytes(path_, std::vector<char>(bytes.begin(), bytes.begin() + keep));
-    EXPECT_TRUE(Contains(
-        input_error_message([&] { read_checkpoint_meta(path_); }), path_))
+    WriteFile(path_, bytes.substr(0, keep));
+    EXPECT_TRUE(meta_is_input_error(path_))
         << "kept " << keep << " of " << bytes.size() << " bytes";
-    Policy target = make_policy(config_, 2);
-    auto target_opt = make_optimizer(target);
-    EXPECT_TRUE(Contains(input_error_message([&] {
-                           load_checkpoint(path_, target, target_opt.get());
-                         }),
-                         path_))
+    EXPECT_TRUE(load_is_input_error(path_, config_, /*with_optimizer=*/true))
         << "kept " << keep << " of " << bytes.size() << " bytes";
   }
 }
 
 TEST_F(CheckpointTest, ArchiveWithoutMetadataIsInputError) {
   Policy policy = make_policy(config_, 1);
-  torch::serialize::OutputArchive archive;
-  torch::serialize::OutputArchive model;
-  policy->save(model);
-  archive.write("model", model);
-  archive.save_to(path_);
-  EXPECT_TRUE(Contains(
-      input_error_message([&] { read_checkpoint_meta(path_); }), path_));
+  model_only_archive(policy).save_to(path_);
+  EXPECT_TRUE(meta_is_input_error(path_));
 }
 
 TEST_F(CheckpointTest, UnsupportedFormatVersionIsInputError) {
   Policy policy = make_policy(config_, 1);
-  torch::serialize::OutputArchive archive;
-  torch::serialize::OutputArchive model;
-  policy->save(model);
-  archive.write("model", model);
+  torch::serialize::OutputArchive archive = model_only_archive(policy);
   archive.write("format_version", torch::tensor(int64_t{99}));
   archive.write("update", torch::tensor(int64_t{1}));
   archive.write("env_steps", torch::tensor(int64_t{1}));
   archive.write("config", torch::zeros({0}, torch::kUInt8));
   archive.save_to(path_);
   const std::string msg =
-      input_error_message([&] { read_checkpoint_meta(path_); });
+      InputErrorMessage([&] { read_checkpoint_meta(path_); });
   EXPECT_TRUE(Contains(msg, path_));
   EXPECT_TRUE(Contains(msg, "99"));
 }
 
 TEST_F(CheckpointTest, DifferentCommModuleIsInputError) {
-  Policy policy = make_policy(config_, 1);
-  save_checkpoint(path_, policy, nullptr, meta_for(config_));
-  const Config other = Config::load(kTinyPath, {"model.comm=commnet"});
-  Policy target = make_policy(other, 2);
-  EXPECT_TRUE(Contains(
-      input_error_message([&] { load_checkpoint(path_, target, nullptr); }),
-      path_));
+  save_without_optimizer();
+  EXPECT_TRUE(load_is_input_error(path_, TinyConfig({"model.comm=commnet"}),
+                                  /*with_optimizer=*/false));
 }
 
 TEST_F(CheckpointTest, MissingOptimizerStateIsInputError) {
-  Policy policy = make_policy(config_, 1);
-  save_checkpoint(path_, policy, nullptr, meta_for(config_));
-  Policy target = make_policy(config_, 2);
-  auto opt = make_optimizer(target);
-  EXPECT_TRUE(Contains(
-      input_error_message([&] { load_checkpoint(path_, target, opt.get()); }),
-      path_));
+  save_without_optimizer();
+  EXPECT_TRUE(load_is_input_error(path_, config_, /*with_optimizer=*/true));
 }
 
 // load_checkpoint does not compare shapes: torch's InputArchive::read replaces
@@ -357,13 +278,9 @@ TEST_F(CheckpointTest, MissingOptimizerStateIsInputError) {
 // (src/tarmac/train/checkpoint.cpp, load_checkpoint). Enable once shapes are
 // checked.
 TEST_F(CheckpointTest, DifferentHiddenSizeIsInputError) {
-  Policy policy = make_policy(config_, 1);
-  save_checkpoint(path_, policy, nullptr, meta_for(config_));
-  const Config other = Config::load(kTinyPath, {"model.hidden=24"});
-  Policy target = make_policy(other, 2);
-  EXPECT_TRUE(Contains(
-      input_error_message([&] { load_checkpoint(path_, target, nullptr); }),
-      path_));
+  save_without_optimizer();
+  EXPECT_TRUE(load_is_input_error(path_, TinyConfig({"model.hidden=24"}),
+                                  /*with_optimizer=*/false));
 }
 
 }  // namespace

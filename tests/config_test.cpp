@@ -8,39 +8,26 @@
 #include <vector>
 
 #include "tarmac/util/params.h"
+#include "test_util.h"
 
 namespace tarmac {
 namespace {
 
-// Succeeds when `text` contains `part`.
-::testing::AssertionResult Contains(const std::string& text,
-                                    const std::string& part) {
-  if (text.find(part) != std::string::npos)
-    return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << "\"" << text << "\" does not contain \"" << part << "\"";
-}
+using testing_util::Contains;
+using testing_util::InputErrorMessage;
+using testing_util::TinyConfigPath;
 
-const std::string kTinyPath =
-    std::string(TARMAC_SOURCE_DIR) + "/configs/test/tiny.yaml";
-
-// The message of the InputError raised by `fn`, or a marker when nothing (or
-// something else) was thrown, so that a failing expectation shows what
-// happened.
-template <typename Fn>
-std::string input_error_message(Fn fn) {
-  try {
-    fn();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("<not an InputError: ") + e.what() + ">";
-  }
-  return "<no exception>";
-}
-
+// The message of the InputError raised by applying `overrides` to the
+// defaults.
 std::string override_error(const std::vector<std::string>& overrides) {
-  return input_error_message([&] { Config::from_yaml("", "test", overrides); });
+  return InputErrorMessage([&] { Config::from_yaml("", "test", overrides); });
+}
+
+// The message of the InputError raised by parsing `yaml` from a file named
+// `source`.
+std::string yaml_error(const std::string& yaml,
+                       const std::string& source = "cfg.yaml") {
+  return InputErrorMessage([&] { Config::from_yaml(yaml, source); });
 }
 
 TEST(Config, DefaultsResolve) {
@@ -104,7 +91,7 @@ TEST(Config, YamlSectionsParse) {
 }
 
 TEST(Config, LoadsTinyConfigFile) {
-  const Config c = Config::load(kTinyPath);
+  const Config c = Config::load(TinyConfigPath());
   EXPECT_EQ(c.get_int("seed"), 7);
   EXPECT_EQ(c.get_int("model.rounds"), 2);
   EXPECT_EQ(c.get_int("model.hidden"), 16);
@@ -115,7 +102,8 @@ TEST(Config, LoadsTinyConfigFile) {
 
 TEST(Config, OverridesApplyAfterYamlAndInOrder) {
   const Config c = Config::load(
-      kTinyPath, {"train.lr=0.1", "model.hidden=24", "train.lr=0.2", "seed=3"});
+      TinyConfigPath(),
+      {"train.lr=0.1", "model.hidden=24", "train.lr=0.2", "seed=3"});
   EXPECT_DOUBLE_EQ(c.get_double("train.lr"), 0.2);  // the last one wins
   EXPECT_EQ(c.get_int("model.hidden"), 24);         // overrides the file's 16
   EXPECT_EQ(c.get_int("seed"), 3);                  // overrides the file's 7
@@ -124,8 +112,8 @@ TEST(Config, OverridesApplyAfterYamlAndInOrder) {
 }
 
 TEST(Config, EnvOverrides) {
-  const Config c =
-      Config::load(kTinyPath, {"env.difficulty=medium", "env.max_steps=12"});
+  const Config c = Config::load(TinyConfigPath(),
+                                {"env.difficulty=medium", "env.max_steps=12"});
   EXPECT_EQ(c.env().get_string("difficulty"), "medium");
   EXPECT_EQ(c.env().get_int("max_steps"), 12);
 }
@@ -151,24 +139,19 @@ TEST(Config, SetNamesEnvironmentInError) {
 }
 
 TEST(Config, UnknownTopLevelKey) {
-  const std::string msg =
-      input_error_message([] { Config::from_yaml("bogus: 1\n", "cfg.yaml"); });
+  const std::string msg = yaml_error("bogus: 1\n");
   EXPECT_TRUE(Contains(msg, "'bogus'"));
   EXPECT_TRUE(Contains(msg, "cfg.yaml"));
   EXPECT_TRUE(Contains(override_error({"bogus=1"}), "'bogus'"));
 }
 
 TEST(Config, UnknownSection) {
-  EXPECT_TRUE(Contains(input_error_message([] {
-                         Config::from_yaml("optim:\n  lr: 1\n", "cfg.yaml");
-                       }),
-                       "'optim.lr'"));
+  EXPECT_TRUE(Contains(yaml_error("optim:\n  lr: 1\n"), "'optim.lr'"));
 }
 
 TEST(Config, UnknownTrainKey) {
   EXPECT_TRUE(Contains(override_error({"train.foo=1"}), "'train.foo'"));
-  const std::string msg = input_error_message(
-      [] { Config::from_yaml("train:\n  foo: 1\n", "cfg.yaml"); });
+  const std::string msg = yaml_error("train:\n  foo: 1\n");
   EXPECT_TRUE(Contains(msg, "'train.foo'"));
   EXPECT_TRUE(Contains(msg, "cfg.yaml"));
 }
@@ -179,10 +162,7 @@ TEST(Config, UnknownEnvKey) {
   const std::string msg = override_error({"env.foo=1"});
   EXPECT_TRUE(Contains(msg, "'foo'"));
   EXPECT_TRUE(Contains(msg, "traffic_junction"));
-  EXPECT_TRUE(Contains(input_error_message([] {
-                         Config::from_yaml("env:\n  foo: 1\n", "cfg.yaml");
-                       }),
-                       "'foo'"));
+  EXPECT_TRUE(Contains(yaml_error("env:\n  foo: 1\n"), "'foo'"));
 }
 
 TEST(Config, BadValueType) {
@@ -196,10 +176,7 @@ TEST(Config, BadValueType) {
   EXPECT_TRUE(Contains(override_error({"train.lr="}), "'train.lr'"));
   EXPECT_TRUE(Contains(override_error({"train.critic_detach=maybe"}),
                        "'train.critic_detach'"));
-  EXPECT_TRUE(Contains(input_error_message([] {
-                         Config::from_yaml("model:\n  hidden: [1, 2]\n",
-                                           "c.yaml");
-                       }),
+  EXPECT_TRUE(Contains(yaml_error("model:\n  hidden: [1, 2]\n", "c.yaml"),
                        "'model.hidden'"));
 }
 
@@ -231,8 +208,9 @@ TEST(Config, BadDifficulty) {
   const std::string msg = override_error({"env.difficulty=extreme"});
   EXPECT_TRUE(Contains(msg, "'difficulty'"));
   EXPECT_TRUE(Contains(msg, "extreme"));
-  EXPECT_TRUE(Contains(input_error_message([] {
-                         Config::load(kTinyPath, {"env.difficulty=extreme"});
+  EXPECT_TRUE(Contains(InputErrorMessage([] {
+                         Config::load(TinyConfigPath(),
+                                      {"env.difficulty=extreme"});
                        }),
                        "'difficulty'"));
 }
@@ -247,17 +225,14 @@ TEST(Config, MalformedOverride) {
 
 TEST(Config, MissingConfigFile) {
   const std::string path = "/nonexistent/dir/missing_config.yaml";
-  EXPECT_TRUE(Contains(input_error_message([&] { Config::load(path); }), path));
+  EXPECT_TRUE(Contains(InputErrorMessage([&] { Config::load(path); }), path));
 }
 
 TEST(Config, InvalidYaml) {
-  const std::string msg = input_error_message(
-      [] { Config::from_yaml("train: [1, 2\n  lr: :\n", "broken.yaml"); });
+  const std::string msg = yaml_error("train: [1, 2\n  lr: :\n", "broken.yaml");
   EXPECT_TRUE(Contains(msg, "broken.yaml"));
   EXPECT_TRUE(Contains(msg, "invalid YAML"));
-  EXPECT_TRUE(Contains(
-      input_error_message([] { Config::from_yaml("- 1\n- 2\n", "list.yaml"); }),
-      "list.yaml"));
+  EXPECT_TRUE(Contains(yaml_error("- 1\n- 2\n", "list.yaml"), "list.yaml"));
 }
 
 TEST(Config, ErrorsAreInputErrors) {
@@ -274,10 +249,11 @@ TEST(Config, ErrorsAreInputErrors) {
 
 TEST(Config, YamlRoundTrip) {
   for (const Config& c :
-       {Config(), Config::load(kTinyPath),
-        Config::load(kTinyPath, {"train.lr=1e-05", "env.difficulty=hard",
-                                 "model.comm=none", "train.critic_detach=false",
-                                 "eval.greedy=true", "seed=0"})}) {
+       {Config(), Config::load(TinyConfigPath()),
+        Config::load(
+            TinyConfigPath(),
+            {"train.lr=1e-05", "env.difficulty=hard", "model.comm=none",
+             "train.critic_detach=false", "eval.greedy=true", "seed=0"})}) {
     const std::string yaml = c.to_yaml();
     const Config back = Config::from_yaml(yaml, "round trip");
     EXPECT_EQ(back.to_yaml(), yaml);

@@ -3,70 +3,37 @@
 // nothing; a stopped and resumed run ends exactly like an uninterrupted one.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
-#include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "tarmac/envs/registry.h"
 #include "tarmac/eval/evaluate.h"
 #include "tarmac/train/checkpoint.h"
 #include "tarmac/train/config.h"
 #include "tarmac/train/trainer.h"
+#include "test_util.h"
 
 namespace tarmac {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kTinyPath =
-    std::string(TARMAC_SOURCE_DIR) + "/configs/test/tiny.yaml";
+using testing_util::MakePolicy;
+using testing_util::ReadFile;
+using testing_util::SameParameters;
+using testing_util::ScratchDir;
+using testing_util::TinyConfig;
+
 const std::vector<std::string> kTimingColumns = {
     "wall_time_s", "env_steps_per_s", "agent_steps_per_s"};
-
-Config tiny(const std::vector<std::string>& overrides = {}) {
-  return Config::load(kTinyPath, overrides);
-}
-
-// A fresh directory for the current test, removed afterwards.
-class ScratchDir {
- public:
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::path(::testing::TempDir()) /
-            (std::string("tarmac_") + info->test_suite_name() + "_" +
-             info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  // A path inside the directory (not created).
-  std::string sub(const std::string& name) const {
-    return (path_ / name).string();
-  }
-
- private:
-  fs::path path_;
-};
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::vector<std::string> split(const std::string& line, char sep) {
   std::vector<std::string> out;
@@ -127,37 +94,23 @@ std::vector<std::string> deterministic_json_rows(const std::string& dir) {
   return rows;
 }
 
-// The parameters stored in `dir`/checkpoint.pt, by name.
-std::map<std::string, torch::Tensor> checkpoint_parameters(
-    const std::string& dir) {
-  const std::string path = dir + "/checkpoint.pt";
-  const Config config =
-      Config::from_yaml(read_checkpoint_meta(path).config_yaml, path);
-  auto probe = make_env(config.env_name(), config.env(), 1);
-  Policy policy(config.policy_options(probe->spec()));
-  load_checkpoint(path, policy, nullptr);
-  std::map<std::string, torch::Tensor> params;
-  for (const auto& p : policy->named_parameters())
-    params[p.key()] = p.value().detach().clone();
-  return params;
+// The config stored in the checkpoint at `path`.
+Config checkpoint_config(const std::string& path) {
+  return Config::from_yaml(read_checkpoint_meta(path).config_yaml, path);
 }
 
+// The policy saved in the checkpoint at `path`, built from its stored config.
+Policy checkpoint_policy(const std::string& path) {
+  Policy policy = MakePolicy(checkpoint_config(path));
+  load_checkpoint(path, policy, nullptr);
+  return policy;
+}
+
+// Succeeds when the runs in `dir_a` and `dir_b` saved equal parameters.
 ::testing::AssertionResult same_parameters(const std::string& dir_a,
                                            const std::string& dir_b) {
-  const auto a = checkpoint_parameters(dir_a);
-  const auto b = checkpoint_parameters(dir_b);
-  if (a.size() != b.size())
-    return ::testing::AssertionFailure() << "parameter counts differ";
-  for (const auto& kv : a) {
-    auto it = b.find(kv.first);
-    if (it == b.end())
-      return ::testing::AssertionFailure() << "missing " << kv.first;
-    if (!torch::equal(kv.second, it->second)) {
-      return ::testing::AssertionFailure()
-             << "parameter " << kv.first << " differs";
-    }
-  }
-  return ::testing::AssertionSuccess();
+  return SameParameters(checkpoint_policy(dir_a + "/checkpoint.pt"),
+                        checkpoint_policy(dir_b + "/checkpoint.pt"));
 }
 
 void train(const Config& config, const std::string& dir) {
@@ -173,11 +126,9 @@ void resume(const std::string& dir) {
 // Number of complete data lines (after the header) in a CSV file that may be
 // being written.
 int data_rows(const std::string& path) {
-  std::ifstream in(path);
-  const std::string text((std::istreambuf_iterator<char>(in)),
-                         std::istreambuf_iterator<char>());
-  int lines = 0;
-  for (char c : text) lines += c == '\n';
+  const std::string text = ReadFile(path);
+  const int lines =
+      static_cast<int>(std::count(text.begin(), text.end(), '\n'));
   return lines > 0 ? lines - 1 : 0;
 }
 
@@ -189,8 +140,7 @@ void expect_same_run(const std::string& a, const std::string& b) {
   EXPECT_TRUE(same_parameters(a, b));
   ASSERT_TRUE(fs::exists(a + "/final_eval.json"));
   ASSERT_TRUE(fs::exists(b + "/final_eval.json"));
-  EXPECT_EQ(read_text(a + "/final_eval.json"),
-            read_text(b + "/final_eval.json"));
+  EXPECT_EQ(ReadFile(a + "/final_eval.json"), ReadFile(b + "/final_eval.json"));
   const CheckpointMeta meta_a = read_checkpoint_meta(a + "/checkpoint.pt");
   const CheckpointMeta meta_b = read_checkpoint_meta(b + "/checkpoint.pt");
   EXPECT_EQ(meta_a.update, meta_b.update);
@@ -199,25 +149,25 @@ void expect_same_run(const std::string& a, const std::string& b) {
 
 TEST(Determinism, SameSeedSameMetricsAndWeights) {
   ScratchDir dir;
-  const Config config = tiny();
-  train(config, dir.sub("a"));
-  train(config, dir.sub("b"));
-  const std::vector<std::string> rows = deterministic_rows(dir.sub("a"));
+  const Config config = TinyConfig();
+  train(config, dir.Sub("a"));
+  train(config, dir.Sub("b"));
+  const std::vector<std::string> rows = deterministic_rows(dir.Sub("a"));
   EXPECT_EQ(rows.size(), 4u);  // header + updates 2, 4, 6
-  expect_same_run(dir.sub("a"), dir.sub("b"));
-  EXPECT_EQ(read_checkpoint_meta(dir.sub("a") + "/checkpoint.pt").update, 6);
+  expect_same_run(dir.Sub("a"), dir.Sub("b"));
+  EXPECT_EQ(read_checkpoint_meta(dir.Sub("a") + "/checkpoint.pt").update, 6);
 }
 
 TEST(Determinism, DifferentSeedDifferentMetrics) {
   ScratchDir dir;
-  train(tiny(), dir.sub("a"));
-  train(tiny({"seed=8"}), dir.sub("b"));
-  const std::vector<std::string> a = deterministic_rows(dir.sub("a"));
-  const std::vector<std::string> b = deterministic_rows(dir.sub("b"));
+  train(TinyConfig(), dir.Sub("a"));
+  train(TinyConfig({"seed=8"}), dir.Sub("b"));
+  const std::vector<std::string> a = deterministic_rows(dir.Sub("a"));
+  const std::vector<std::string> b = deterministic_rows(dir.Sub("b"));
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(a[0], b[0]);  // same columns
   for (size_t i = 1; i < a.size(); ++i) EXPECT_NE(a[i], b[i]) << "row " << i;
-  EXPECT_FALSE(same_parameters(dir.sub("a"), dir.sub("b")));
+  EXPECT_FALSE(same_parameters(dir.Sub("a"), dir.Sub("b")));
 }
 
 TEST(Determinism, ThreadCountDoesNotChangeResults) {
@@ -229,9 +179,9 @@ TEST(Determinism, ThreadCountDoesNotChangeResults) {
   std::vector<std::string> one = common, two = common;
   one.push_back("train.threads=1");
   two.push_back("train.threads=2");
-  train(tiny(one), dir.sub("one"));
-  train(tiny(two), dir.sub("two"));
-  expect_same_run(dir.sub("one"), dir.sub("two"));
+  train(TinyConfig(one), dir.Sub("one"));
+  train(TinyConfig(two), dir.Sub("two"));
+  expect_same_run(dir.Sub("one"), dir.Sub("two"));
 }
 
 // A run stopped through the stop flag (as on SIGINT) and resumed ends exactly
@@ -243,11 +193,11 @@ TEST(Determinism, ThreadCountDoesNotChangeResults) {
 TEST(Determinism, StoppedAndResumedRunMatchesUninterruptedRun) {
   ScratchDir dir;
   const Config config =
-      tiny({"train.updates=12", "train.log_interval=1",
-            "train.checkpoint_interval=2", "eval.episodes=10"});
-  train(config, dir.sub("a"));
+      TinyConfig({"train.updates=12", "train.log_interval=1",
+                  "train.checkpoint_interval=2", "eval.episodes=10"});
+  train(config, dir.Sub("a"));
 
-  const std::string b = dir.sub("b");
+  const std::string b = dir.Sub("b");
   bool stopped = false;
   // The watcher is nearly always in time; a run that finished before it reacted
   // is repeated.
@@ -284,7 +234,7 @@ TEST(Determinism, StoppedAndResumedRunMatchesUninterruptedRun) {
                                   static_cast<int>(stopped_at));
 
   resume(b);
-  expect_same_run(dir.sub("a"), b);
+  expect_same_run(dir.Sub("a"), b);
 }
 
 // Deterministic variant of the test above: the run is cut at update 4 by
@@ -296,7 +246,7 @@ TEST(Determinism, ResumeFromMidRunCheckpointMatchesUninterruptedRun) {
   ScratchDir dir;
   const std::vector<std::string> common = {"train.log_interval=1",
                                            "train.checkpoint_interval=2"};
-  const Config full = tiny(common);
+  const Config full = TinyConfig(common);
   std::vector<std::string> cut_overrides = common;
   cut_overrides.push_back("train.updates=4");
   // The cut run must repeat the first 4 updates of the full one, so nothing may
@@ -305,16 +255,15 @@ TEST(Determinism, ResumeFromMidRunCheckpointMatchesUninterruptedRun) {
   if (full.main().has("train.entropy_coef_final")) {
     ASSERT_LT(full.get_double("train.entropy_coef_final"), 0);
   }
-  train(full, dir.sub("a"));
-  const std::string b = dir.sub("b");
-  train(tiny(cut_overrides), b);
+  train(full, dir.Sub("a"));
+  const std::string b = dir.Sub("b");
+  train(TinyConfig(cut_overrides), b);
 
   const std::string ckpt = b + "/checkpoint.pt";
   CheckpointMeta meta = read_checkpoint_meta(ckpt);
   ASSERT_EQ(meta.update, 4);
   {
-    auto probe = make_env(full.env_name(), full.env(), 1);
-    Policy policy(full.policy_options(probe->spec()));
+    Policy policy = MakePolicy(full);
     torch::optim::RMSprop optimizer(
         policy->parameters(),
         torch::optim::RMSpropOptions(full.get_double("train.lr"))
@@ -327,7 +276,7 @@ TEST(Determinism, ResumeFromMidRunCheckpointMatchesUninterruptedRun) {
   fs::remove(b + "/final_eval.json");
   // A stale row for update 5, in both logs.
   {
-    std::vector<std::string> csv = split(read_text(b + "/metrics.csv"), '\n');
+    std::vector<std::string> csv = split(ReadFile(b + "/metrics.csv"), '\n');
     std::vector<std::string> fields = split(csv.back(), ',');
     ASSERT_EQ(fields[0], "4");
     fields[0] = "5";
@@ -336,7 +285,7 @@ TEST(Determinism, ResumeFromMidRunCheckpointMatchesUninterruptedRun) {
       out << (i ? "," : "") << fields[i];
     out << "\n";
     std::vector<std::string> jsonl =
-        split(read_text(b + "/metrics.jsonl"), '\n');
+        split(ReadFile(b + "/metrics.jsonl"), '\n');
     nlohmann::ordered_json row = nlohmann::ordered_json::parse(jsonl.back());
     row["update"] = 5;
     std::ofstream json_out(b + "/metrics.jsonl", std::ios::app);
@@ -345,20 +294,20 @@ TEST(Determinism, ResumeFromMidRunCheckpointMatchesUninterruptedRun) {
   ASSERT_EQ(data_rows(b + "/metrics.csv"), 5);
 
   resume(b);
-  expect_same_run(dir.sub("a"), b);
+  expect_same_run(dir.Sub("a"), b);
   EXPECT_EQ(data_rows(b + "/metrics.csv"), 6);
 }
 
 TEST(Determinism, ResumingACompletedRunChangesNothing) {
   ScratchDir dir;
-  const std::string a = dir.sub("a");
-  train(tiny(), a);
+  const std::string a = dir.Sub("a");
+  train(TinyConfig(), a);
   const std::vector<std::string> rows = deterministic_rows(a);
-  const std::string eval = read_text(a + "/final_eval.json");
+  const std::string eval = ReadFile(a + "/final_eval.json");
   Trainer trainer(Config(), a, /*resume=*/true, /*progress=*/false);
   EXPECT_TRUE(trainer.run());
   EXPECT_EQ(deterministic_rows(a), rows);
-  EXPECT_EQ(read_text(a + "/final_eval.json"), eval);
+  EXPECT_EQ(ReadFile(a + "/final_eval.json"), eval);
 }
 
 // A new (non-resumed) run in the directory of an earlier one must not leave
@@ -368,11 +317,12 @@ TEST(Determinism, ResumingACompletedRunChangesNothing) {
 // (src/tarmac/train/trainer.cpp); see the report. Enable once it does.
 TEST(Determinism, FreshRunReplacesPreviousRun) {
   ScratchDir dir;
-  const std::string run = dir.sub("run");
-  train(tiny(), run);
+  const std::string run = dir.Sub("run");
+  train(TinyConfig(), run);
   ASSERT_TRUE(fs::exists(run + "/checkpoint.pt"));
   const std::atomic<bool> stop{true};  // stopped before its first update
-  Trainer trainer(tiny({"seed=9"}), run, /*resume=*/false, /*progress=*/false);
+  Trainer trainer(TinyConfig({"seed=9"}), run, /*resume=*/false,
+                  /*progress=*/false);
   EXPECT_FALSE(trainer.run(&stop));
   EXPECT_FALSE(fs::exists(run + "/final_eval.json"));
   EXPECT_FALSE(fs::exists(run + "/checkpoint.pt"));
@@ -381,12 +331,10 @@ TEST(Determinism, FreshRunReplacesPreviousRun) {
 class EvaluationTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    train(tiny({"eval.episodes=0"}), dir_.sub("run"));
-    const std::string path = dir_.sub("run") + "/checkpoint.pt";
-    config_ = Config::from_yaml(read_checkpoint_meta(path).config_yaml, path);
-    auto probe = make_env(config_.env_name(), config_.env(), 1);
-    policy_ = Policy(config_.policy_options(probe->spec()));
-    load_checkpoint(path, policy_, nullptr);
+    train(TinyConfig({"eval.episodes=0"}), dir_.Sub("run"));
+    const std::string path = dir_.Sub("run") + "/checkpoint.pt";
+    config_ = checkpoint_config(path);
+    policy_ = checkpoint_policy(path);
   }
 
   ScratchDir dir_;
@@ -425,9 +373,9 @@ TEST_F(EvaluationTest, SeedSelectsEpisodes) {
 // without one (src/tarmac/eval/evaluate.cpp); see the report. Enable once
 // evaluation runs at the curriculum's final rate.
 TEST_F(EvaluationTest, CurriculumEvaluatesAtTargetArrivalRate) {
-  const Config target = tiny({"env.p_arrive=0.3"});
-  const Config curriculum =
-      tiny({"env.p_arrive=0.3", "env.p_arrive_min=0.05", "env.curr_end=10"});
+  const Config target = TinyConfig({"env.p_arrive=0.3"});
+  const Config curriculum = TinyConfig(
+      {"env.p_arrive=0.3", "env.p_arrive_min=0.05", "env.curr_end=10"});
   EXPECT_EQ(eval_result_json(evaluate(policy_, curriculum, 20, 3, false, 10)),
             eval_result_json(evaluate(policy_, target, 20, 3, false, 10)));
 }

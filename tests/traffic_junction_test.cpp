@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <set>
 #include <string>
@@ -13,9 +14,12 @@
 #include "tarmac/envs/tj_layout.h"
 #include "tarmac/util/params.h"
 #include "tarmac/util/rng.h"
+#include "test_util.h"
 
 namespace tarmac {
 namespace {
+
+using testing_util::ThrowsInputError;
 
 using Kv = std::vector<std::pair<std::string, std::string>>;
 
@@ -29,40 +33,34 @@ std::unique_ptr<TrafficJunctionEnv> make_tj(const Kv& kv, int num_envs = 1) {
   return std::make_unique<TrafficJunctionEnv>(tj_params(kv), num_envs);
 }
 
-// Message of the InputError thrown by `f`, or "" if none.
-template <typename F>
-std::string input_error(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 std::vector<TjCell> cells(std::vector<std::pair<int, int>> rc) {
   std::vector<TjCell> out;
   for (auto [r, c] : rc) out.push_back({r, c});
   return out;
 }
 
-std::vector<TjCell> column(int col, int row_from, int row_to) {
-  std::vector<TjCell> out;
-  const int step = row_to >= row_from ? 1 : -1;
-  for (int r = row_from;; r += step) {
-    out.push_back({r, col});
-    if (r == row_to) break;
+// The integers from `from` to `to`, both included, counting up or down.
+std::vector<int> inclusive_range(int from, int to) {
+  std::vector<int> out;
+  const int step = to >= from ? 1 : -1;
+  for (int i = from;; i += step) {
+    out.push_back(i);
+    if (i == to) break;
   }
   return out;
 }
 
+// The cells of column `col` from row `row_from` to row `row_to`, in order.
+std::vector<TjCell> column(int col, int row_from, int row_to) {
+  std::vector<TjCell> out;
+  for (int r : inclusive_range(row_from, row_to)) out.push_back({r, col});
+  return out;
+}
+
+// The cells of row `row` from column `col_from` to column `col_to`, in order.
 std::vector<TjCell> row_cells(int row, int col_from, int col_to) {
   std::vector<TjCell> out;
-  const int step = col_to >= col_from ? 1 : -1;
-  for (int c = col_from;; c += step) {
-    out.push_back({row, c});
-    if (c == col_to) break;
-  }
+  for (int c : inclusive_range(col_from, col_to)) out.push_back({row, c});
   return out;
 }
 
@@ -78,6 +76,15 @@ int direction_of(TjCell a, TjCell b) {
   if (b.row == a.row && b.col == a.col + 1) return kTjEast;
   if (b.row == a.row && b.col == a.col - 1) return kTjWest;
   return -1;
+}
+
+// The episode metrics of env `e`: success, collisions, cars_spawned,
+// cars_completed, mean_active.
+std::array<float, 5> metrics_of(const BatchedEnv& env, int e) {
+  std::array<float, 5> m;
+  EXPECT_EQ(env.episode_metric_names().size(), m.size());
+  env.episode_metrics(e, m.data());
+  return m;
 }
 
 TEST(TjLayoutTest, RouteAndRoadCounts) {
@@ -304,8 +311,7 @@ TEST(TrafficJunctionTest, BothEntriesSpawnOnFirstStep) {
   }
   EXPECT_EQ(active, 2);
   EXPECT_EQ(where, (std::set<std::pair<int, int>>{{0, 3}, {3, 0}}));
-  float m[5];
-  env->episode_metrics(0, m);
+  const std::array<float, 5> m = metrics_of(*env, 0);
   EXPECT_EQ(m[2], 2.f);  // cars_spawned
   EXPECT_EQ(m[4], 2.f);  // mean_active
 }
@@ -347,8 +353,7 @@ TEST(TrafficJunctionTest, TimePenalty) {
   env->step(brake);
   EXPECT_NEAR(env->reward()[2], -0.05f, 1e-6);
   EXPECT_EQ(env->car_route_position(0, 2), 1);
-  float m[5];
-  env->episode_metrics(0, m);
+  const std::array<float, 5> m = metrics_of(*env, 0);
   EXPECT_EQ(m[0], 1.f);
   EXPECT_EQ(m[1], 0.f);
 }
@@ -362,8 +367,7 @@ TEST(TrafficJunctionTest, CollisionPenaltyAndFailure) {
   env->step(gas);
   EXPECT_NEAR(env->reward()[0], -10.06f, 1e-5);
   EXPECT_NEAR(env->reward()[1], -10.02f, 1e-5);
-  float m[5];
-  env->episode_metrics(0, m);
+  std::array<float, 5> m = metrics_of(*env, 0);
   EXPECT_EQ(m[0], 0.f);
   EXPECT_EQ(m[1], 2.f);
   // Both cars report 2 cars on their own (shared) cell.
@@ -371,7 +375,7 @@ TEST(TrafficJunctionTest, CollisionPenaltyAndFailure) {
   // Moving apart does not restore success.
   env->step(gas);
   EXPECT_NEAR(env->reward()[0], -0.07f, 1e-5);
-  env->episode_metrics(0, m);
+  m = metrics_of(*env, 0);
   EXPECT_EQ(m[0], 0.f);
   EXPECT_EQ(m[1], 2.f);
 }
@@ -386,8 +390,7 @@ TEST(TrafficJunctionTest, SpawnOntoOccupiedEntryCollides) {
   EXPECT_EQ(env->car_route(0, 1), 0);
   EXPECT_NEAR(env->reward()[0], -10.01f, 1e-5);
   EXPECT_NEAR(env->reward()[1], -10.f, 1e-5);
-  float m[5];
-  env->episode_metrics(0, m);
+  const std::array<float, 5> m = metrics_of(*env, 0);
   EXPECT_EQ(m[0], 0.f);
 }
 
@@ -410,8 +413,7 @@ TEST(TrafficJunctionTest, ExitingCarBecomesInactive) {
   for (int j = 0; j < slots; ++j) EXPECT_EQ(env->sparse_weight()[4 * slots + j], 0.f);
   EXPECT_EQ(env->dense_obs()[8], 0.f);
   EXPECT_EQ(env->dense_obs()[9], 0.f);
-  float m[5];
-  env->episode_metrics(0, m);
+  const std::array<float, 5> m = metrics_of(*env, 0);
   EXPECT_EQ(m[3], 1.f);  // cars_completed
   EXPECT_EQ(m[0], 1.f);
 }
@@ -461,8 +463,7 @@ TEST(TrafficJunctionTest, SuccessIffNoCollision) {
       }
     }
     for (int e = 0; e < 8; ++e) {
-      float m[5];
-      env->episode_metrics(e, m);
+      const std::array<float, 5> m = metrics_of(*env, e);
       EXPECT_EQ(m[0], collided[e] ? 0.f : 1.f);
       EXPECT_EQ(m[1], static_cast<float>(hits[e]));
       EXPECT_GT(m[2], 0.f);
@@ -526,10 +527,7 @@ TEST(TrafficJunctionTest, DeterministicPerSeed) {
   }
   EXPECT_TRUE(b->done()[1]);
   EXPECT_TRUE(differs);
-  float ma[5], mb[5];
-  a->episode_metrics(0, ma);
-  b->episode_metrics(1, mb);
-  for (int k = 0; k < 5; ++k) EXPECT_EQ(ma[k], mb[k]);
+  EXPECT_EQ(metrics_of(*a, 0), metrics_of(*b, 1));
 }
 
 TEST(TrafficJunctionTest, Curriculum) {
@@ -558,36 +556,28 @@ TEST(TrafficJunctionTest, Curriculum) {
   EXPECT_DOUBLE_EQ(none->arrival_rate(), 0.2);
 }
 
+// Succeeds when building a Traffic Junction with `kv` is an InputError naming `key`.
+::testing::AssertionResult make_tj_rejects(const Kv& kv, const std::string& key) {
+  return ThrowsInputError([&] { make_tj(kv); }, key);
+}
+
 TEST(TrafficJunctionTest, ParameterValidation) {
   Params p = traffic_junction_params();
-  EXPECT_NE(input_error([&] { p.set("difficulty", "extreme"); }).find("difficulty"),
-            std::string::npos);
-  EXPECT_NE(input_error([&] { p.set("p_arrive", "2"); }).find("p_arrive"), std::string::npos);
-  EXPECT_NE(input_error([&] { p.set("bogus", "1"); }).find("bogus"), std::string::npos);
-  EXPECT_NE(input_error([&] { p.set("vision", "4"); }).find("vision"), std::string::npos);
-  EXPECT_NE(input_error([&] {
-              make_tj({{"p_arrive", "-0.5"}});
-            }).find("p_arrive"),
-            std::string::npos);
-  EXPECT_NE(input_error([&] {
-              make_tj({{"curr_start", "5"}, {"curr_end", "2"}});
-            }).find("curr_end"),
-            std::string::npos);
-  EXPECT_NE(input_error([&] {
-              make_tj({{"p_arrive", "0.3"}, {"p_arrive_min", "0.5"}, {"curr_end", "10"}});
-            }).find("p_arrive_min"),
-            std::string::npos);
+  EXPECT_TRUE(ThrowsInputError([&] { p.set("difficulty", "extreme"); }, "difficulty"));
+  EXPECT_TRUE(ThrowsInputError([&] { p.set("p_arrive", "2"); }, "p_arrive"));
+  EXPECT_TRUE(ThrowsInputError([&] { p.set("bogus", "1"); }, "bogus"));
+  EXPECT_TRUE(ThrowsInputError([&] { p.set("vision", "4"); }, "vision"));
+  EXPECT_TRUE(make_tj_rejects({{"p_arrive", "-0.5"}}, "p_arrive"));
+  EXPECT_TRUE(make_tj_rejects({{"curr_start", "5"}, {"curr_end", "2"}}, "curr_end"));
+  EXPECT_TRUE(make_tj_rejects({{"p_arrive", "0.3"}, {"p_arrive_min", "0.5"}, {"curr_end", "10"}},
+                              "p_arrive_min"));
   // Preset p_arrive (hard: 0.05) is the upper end of the curriculum.
-  EXPECT_NE(input_error([&] {
-              make_tj({{"difficulty", "hard"}, {"p_arrive_min", "0.1"}, {"curr_end", "10"}});
-            }).find("p_arrive_min"),
-            std::string::npos);
-  EXPECT_NE(input_error([&] {
-              make_tj({{"p_arrive_min", "0.1"}});
-            }).find("curr_end"),
-            std::string::npos);
-  EXPECT_NE(input_error([&] { make_env("traffic_junction", traffic_junction_params(), 0); }), "");
-  EXPECT_EQ(input_error([&] { make_tj({{"max_agents", "7"}, {"vision", "0"}}); }), "");
+  EXPECT_TRUE(make_tj_rejects({{"difficulty", "hard"}, {"p_arrive_min", "0.1"}, {"curr_end", "10"}},
+                              "p_arrive_min"));
+  EXPECT_TRUE(make_tj_rejects({{"p_arrive_min", "0.1"}}, "curr_end"));
+  EXPECT_TRUE(ThrowsInputError([&] { make_env("traffic_junction", traffic_junction_params(), 0); },
+                               "number of environments"));
+  EXPECT_NO_THROW(make_tj({{"max_agents", "7"}, {"vision", "0"}}));
 }
 
 }  // namespace

@@ -6,8 +6,10 @@
 
 #include "cli/commands.h"
 #include "tarmac/util/params.h"
+#include "tarmac/util/system_info.h"
 
 int main(int argc, char** argv) {
+  tarmac::tune_allocator();
   CLI::App app{"tarmac: targeted multi-agent communication (TarMAC, Das et al. 2019)"};
   app.require_subcommand(1);
   tarmac::cli::add_info_command(app);

@@ -1,6 +1,7 @@
 #include "tarmac/util/system_info.h"
 
 #include <dlfcn.h>
+#include <malloc.h>
 
 #include <chrono>
 #include <climits>
@@ -50,6 +51,12 @@ BlasInfo detect_blas() {
     info.is_reference = false;
   }
   return info;
+}
+
+void tune_allocator() {
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
 }
 
 void set_compute_threads(int threads) {

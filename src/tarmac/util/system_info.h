@@ -21,6 +21,11 @@ BlasInfo detect_blas();
 // its own pool sized to the machine, which oversubscribes the cores when runs share a machine.
 void set_compute_threads(int threads);
 
+// Keeps freed memory in the process instead of returning it to the kernel after every step:
+// LibTorch allocates and frees the same large buffers each step, and glibc's defaults turned that
+// into mmap/munmap and page-zeroing churn (about a quarter of training time on hard, measured).
+void tune_allocator();
+
 // Single-precision matrix multiply throughput in GFLOP/s at [m x k] * [k x n], measured for about
 // `seconds` seconds with the current LibTorch thread setting.
 double measure_gemm_gflops(int m, int k, int n, double seconds);
