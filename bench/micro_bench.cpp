@@ -1,5 +1,6 @@
-// Google Benchmark micro-benchmarks of the pieces: environment step, sparse encoder, and the
-// communication modules' forward and backward passes. Run: ./build/tarmac_microbench
+// Google Benchmark micro-benchmarks of the pieces: environment step, sparse
+// encoder, and the communication modules' forward and backward passes. Run:
+// ./build/tarmac_microbench
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
@@ -31,15 +32,18 @@ void BM_TrafficJunctionStep(benchmark::State& state) {
     }
   }
   state.SetItemsProcessed(state.iterations() * e_count * s.max_agents);
-  state.SetLabel(std::string(kDifficulty[state.range(0)]) + ", items = agent-steps");
+  state.SetLabel(std::string(kDifficulty[state.range(0)]) +
+                 ", items = agent-steps");
 }
 BENCHMARK(BM_TrafficJunctionStep)->Arg(0)->Arg(1)->Arg(2);
 
 void BM_SparseEncoder(benchmark::State& state) {
   at::set_num_threads(1);
-  const int rows = static_cast<int>(state.range(0)), slots = 18, sparse_dim = 9 * 130;
+  const int rows = static_cast<int>(state.range(0)), slots = 18,
+            sparse_dim = 9 * 130;
   SparseEncoder enc(2, sparse_dim, 128);
-  ObsBatch obs{torch::rand({rows, 2}), torch::randint(0, sparse_dim, {rows, slots}),
+  ObsBatch obs{torch::rand({rows, 2}),
+               torch::randint(0, sparse_dim, {rows, slots}),
                torch::rand({rows, slots})};
   for (auto _ : state) {
     torch::Tensor out = enc->forward(obs);

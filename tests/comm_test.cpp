@@ -1,18 +1,20 @@
 // Communication modules on small hand-computed cases.
-#include <cmath>
+#include "tarmac/models/comm.h"
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
-#include "tarmac/models/comm.h"
+#include <cmath>
+
 #include "tarmac/util/params.h"
 
 namespace tarmac {
 namespace {
 
-// Sets every parameter of `m` named like `name_fragment` to the given values (by shape).
-void set_linear(torch::nn::Module& m, const std::string& prefix, torch::Tensor weight,
-                torch::Tensor bias) {
+// Sets every parameter of `m` named like `name_fragment` to the given values
+// (by shape).
+void set_linear(torch::nn::Module& m, const std::string& prefix,
+                torch::Tensor weight, torch::Tensor bias) {
   torch::NoGradGuard g;
   for (auto& p : m.named_parameters()) {
     if (p.key() == prefix + ".weight") p.value().copy_(weight);
@@ -36,15 +38,18 @@ TEST(TarmacComm, HandComputedAttention) {
   EXPECT_NEAR(w[0][0][1].item<double>(), a01, 1e-6);
   EXPECT_NEAR(w[0][1][0].item<double>(), a10, 1e-6);
   // Values are 3 and 2.
-  EXPECT_NEAR(out.message[0][0][0].item<double>(), (1 - a01) * 3 + a01 * 2, 1e-5);
-  EXPECT_NEAR(out.message[0][1][0].item<double>(), a10 * 3 + (1 - a10) * 2, 1e-5);
+  EXPECT_NEAR(out.message[0][0][0].item<double>(), (1 - a01) * 3 + a01 * 2,
+              1e-5);
+  EXPECT_NEAR(out.message[0][1][0].item<double>(), a10 * 3 + (1 - a10) * 2,
+              1e-5);
 }
 
 TEST(TarmacComm, ScalesByRootKeyDim) {
   TarmacComm comm(2, 2, 1, 1);
   // k = (h0, h0), q = (h1, h1): q.k = 2 h0 h1, scaled by 1/sqrt(2).
   set_linear(comm, "kqv",
-             torch::tensor({{1.f, 0.f}, {1.f, 0.f}, {0.f, 1.f}, {0.f, 1.f}, {1.f, 0.f}}),
+             torch::tensor(
+                 {{1.f, 0.f}, {1.f, 0.f}, {0.f, 1.f}, {0.f, 1.f}, {1.f, 0.f}}),
              torch::zeros({5}));
   torch::Tensor h = torch::tensor({{{1.f, 1.f}, {0.f, 1.f}}});
   CommOutput out = comm.forward(h, torch::ones({1, 2}));
@@ -57,8 +62,8 @@ TEST(TarmacComm, MasksInactiveAgentsAndRowsSumToOne) {
   torch::manual_seed(0);
   TarmacComm comm(8, 4, 3, 2);
   torch::Tensor h = torch::randn({3, 4, 8});
-  torch::Tensor alive = torch::tensor({{1.f, 1.f, 0.f, 1.f}, {0.f, 0.f, 0.f, 0.f},
-                                       {1.f, 0.f, 0.f, 0.f}});
+  torch::Tensor alive = torch::tensor(
+      {{1.f, 1.f, 0.f, 1.f}, {0.f, 0.f, 0.f, 0.f}, {1.f, 0.f, 0.f, 0.f}});
   CommOutput out = comm.forward(h, alive);
   ASSERT_EQ(out.weights.size(), 2u);
   for (const auto& w : out.weights) {
@@ -66,10 +71,12 @@ TEST(TarmacComm, MasksInactiveAgentsAndRowsSumToOne) {
     torch::Tensor rows = w.sum(2);
     for (int e = 0; e < 3; ++e) {
       for (int j = 0; j < 4; ++j) {
-        const double expected = alive[e][j].item<double>();  // alive rows sum to 1, dead to 0
+        const double expected =
+            alive[e][j].item<double>();  // alive rows sum to 1, dead to 0
         EXPECT_NEAR(rows[e][j].item<double>(), expected, 1e-6) << e << "," << j;
         for (int i = 0; i < 4; ++i) {
-          if (alive[e][i].item<float>() == 0) EXPECT_EQ(w[e][j][i].item<float>(), 0.f);
+          if (alive[e][i].item<float>() == 0)
+            EXPECT_EQ(w[e][j][i].item<float>(), 0.f);
         }
       }
     }
@@ -97,13 +104,17 @@ TEST(TarmacComm, PermutationEquivariant) {
   for (int rounds : {1, 2, 3}) {
     TarmacComm comm(8, 4, 5, rounds);
     torch::Tensor h = torch::randn({2, 5, 8});
-    torch::Tensor alive = torch::tensor({{1.f, 1.f, 0.f, 1.f, 1.f}, {1.f, 1.f, 1.f, 1.f, 1.f}});
+    torch::Tensor alive =
+        torch::tensor({{1.f, 1.f, 0.f, 1.f, 1.f}, {1.f, 1.f, 1.f, 1.f, 1.f}});
     torch::Tensor perm = torch::tensor({3, 0, 4, 1, 2}, torch::kInt64);
     CommOutput a = comm.forward(h, alive);
-    CommOutput b = comm.forward(h.index_select(1, perm), alive.index_select(1, perm));
-    EXPECT_TRUE(torch::allclose(a.message.index_select(1, perm), b.message, 1e-5, 1e-6));
+    CommOutput b =
+        comm.forward(h.index_select(1, perm), alive.index_select(1, perm));
+    EXPECT_TRUE(torch::allclose(a.message.index_select(1, perm), b.message,
+                                1e-5, 1e-6));
     for (int r = 0; r < rounds; ++r) {
-      torch::Tensor wp = a.weights[r].index_select(1, perm).index_select(2, perm);
+      torch::Tensor wp =
+          a.weights[r].index_select(1, perm).index_select(2, perm);
       EXPECT_TRUE(torch::allclose(wp, b.weights[r], 1e-5, 1e-6));
     }
   }
@@ -118,15 +129,19 @@ TEST(TarmacComm, SecondRoundUsesNextStateOfEquation4) {
   // Recompute round 2 by hand from the module's own parameters.
   auto params = two.named_parameters();
   torch::Tensor wk = params["kqv.weight"], bk = params["kqv.bias"];
-  torch::Tensor wn = params["next_state.weight"], bn = params["next_state.bias"];
+  torch::Tensor wn = params["next_state.weight"],
+                bn = params["next_state.bias"];
   auto attend = [&](const torch::Tensor& s) {
     torch::Tensor kqv = torch::matmul(s, wk.t()) + bk;
-    torch::Tensor k = kqv.narrow(2, 0, 2), q = kqv.narrow(2, 2, 2), v = kqv.narrow(2, 4, 3);
-    torch::Tensor a = torch::softmax(torch::bmm(q, k.transpose(1, 2)) / std::sqrt(2.0), 2);
+    torch::Tensor k = kqv.narrow(2, 0, 2), q = kqv.narrow(2, 2, 2),
+                  v = kqv.narrow(2, 4, 3);
+    torch::Tensor a =
+        torch::softmax(torch::bmm(q, k.transpose(1, 2)) / std::sqrt(2.0), 2);
     return std::make_pair(a, torch::bmm(a, v));
   };
   auto [a1, c1] = attend(h);
-  torch::Tensor h_prime = torch::tanh(torch::matmul(torch::cat({c1, h}, 2), wn.t()) + bn);
+  torch::Tensor h_prime =
+      torch::tanh(torch::matmul(torch::cat({c1, h}, 2), wn.t()) + bn);
   auto [a2, c2] = attend(h_prime);
   EXPECT_TRUE(torch::allclose(out.weights[0], a1, 1e-5, 1e-6));
   EXPECT_TRUE(torch::allclose(out.weights[1], a2, 1e-5, 1e-6));
@@ -135,7 +150,8 @@ TEST(TarmacComm, SecondRoundUsesNextStateOfEquation4) {
 
 TEST(MeanComm, AveragesAliveValuesSelfIncluded) {
   MeanComm comm(2, 1);
-  set_linear(comm, "value", torch::tensor({{1.f, 0.f}}), torch::zeros({1}));  // v = h0
+  set_linear(comm, "value", torch::tensor({{1.f, 0.f}}),
+             torch::zeros({1}));  // v = h0
   torch::Tensor h = torch::tensor({{{2.f, 0.f}, {4.f, 0.f}, {100.f, 0.f}}});
   torch::Tensor alive = torch::tensor({{1.f, 1.f, 0.f}});
   CommOutput out = comm.forward(h, alive);
@@ -147,8 +163,10 @@ TEST(MeanComm, AveragesAliveValuesSelfIncluded) {
 
 TEST(CommNetComm, AveragesOtherAgentsThroughLinearMap) {
   CommNetComm comm(2);
-  set_linear(comm, "map", torch::tensor({{2.f, 0.f}, {0.f, 1.f}}), torch::tensor({1.f, 0.f}));
-  torch::Tensor h = torch::tensor({{{1.f, 1.f}, {3.f, 5.f}, {5.f, 9.f}, {7.f, 7.f}}});
+  set_linear(comm, "map", torch::tensor({{2.f, 0.f}, {0.f, 1.f}}),
+             torch::tensor({1.f, 0.f}));
+  torch::Tensor h =
+      torch::tensor({{{1.f, 1.f}, {3.f, 5.f}, {5.f, 9.f}, {7.f, 7.f}}});
   torch::Tensor alive = torch::tensor({{1.f, 1.f, 1.f, 0.f}});
   CommOutput out = comm.forward(h, alive);
   // Agent 0 hears the mean of agents 1 and 2: (4, 7) -> (2*4 + 1, 7).

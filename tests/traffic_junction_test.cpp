@@ -99,7 +99,8 @@ TEST(TjLayoutTest, RouteAndRoadCounts) {
   EXPECT_EQ(easy.num_road_cells(), 13);
   EXPECT_EQ(medium.num_road_cells(), 52);
   EXPECT_EQ(hard.num_road_cells(), 128);
-  for (int k = 0; k < medium.num_entries(); ++k) EXPECT_EQ(medium.routes_of_entry(k), 3);
+  for (int k = 0; k < medium.num_entries(); ++k)
+    EXPECT_EQ(medium.routes_of_entry(k), 3);
   for (int k = 0; k < hard.num_entries(); ++k) {
     EXPECT_EQ(hard.routes_of_entry(k), 7);
     EXPECT_EQ(hard.first_route(k), 7 * k);
@@ -107,7 +108,8 @@ TEST(TjLayoutTest, RouteAndRoadCounts) {
 }
 
 TEST(TjLayoutTest, RoutesAreLegalWalks) {
-  for (TjDifficulty d : {TjDifficulty::kEasy, TjDifficulty::kMedium, TjDifficulty::kHard}) {
+  for (TjDifficulty d :
+       {TjDifficulty::kEasy, TjDifficulty::kMedium, TjDifficulty::kHard}) {
     SCOPED_TRACE(tj_difficulty_name(d));
     const TjLayout layout(d);
     const int n = layout.size();
@@ -132,19 +134,22 @@ TEST(TjLayoutTest, RoutesAreLegalWalks) {
         if (j == 0) continue;
         dir = direction_of(route[j - 1], c);
         ASSERT_GE(dir, 0) << "not 4-connected";
-        // Motion follows a lane of both cells (turns happen on junction cells, which carry both
-        // a horizontal and a vertical lane).
+        // Motion follows a lane of both cells (turns happen on junction cells,
+        // which carry both a horizontal and a vertical lane).
         EXPECT_TRUE(layout.lane_dirs(c.row, c.col) & (1 << dir));
         const TjCell prev = route[j - 1];
         EXPECT_TRUE(layout.lane_dirs(prev.row, prev.col) & (1 << dir));
         if (j >= 2 && direction_of(route[j - 2], prev) != dir) {
-          EXPECT_TRUE(layout.is_junction(prev.row, prev.col)) << "turn outside a junction";
+          EXPECT_TRUE(layout.is_junction(prev.row, prev.col))
+              << "turn outside a junction";
         }
       }
       // The last cell is on the border and the next move leaves the grid.
       const TjCell last = route.back();
-      EXPECT_FALSE(layout.in_grid(last.row + tj_drow(dir), last.col + tj_dcol(dir)));
-      EXPECT_TRUE(last.row == 0 || last.col == 0 || last.row == n - 1 || last.col == n - 1);
+      EXPECT_FALSE(
+          layout.in_grid(last.row + tj_drow(dir), last.col + tj_dcol(dir)));
+      EXPECT_TRUE(last.row == 0 || last.col == 0 || last.row == n - 1 ||
+                  last.col == n - 1);
       EXPECT_TRUE(distinct.insert(key).second) << "duplicate route";
     }
   }
@@ -181,26 +186,36 @@ TEST(TjLayoutTest, HardRoutesByHand) {
   // Entry (0,4): straight-straight, right, left-straight.
   EXPECT_EQ(h.route(0), column(4, 0, 17));
   EXPECT_EQ(h.route(0).size(), 18u);
-  EXPECT_EQ(h.route(3),
-            cells({{0, 4}, {1, 4}, {2, 4}, {3, 4}, {4, 4}, {4, 3}, {4, 2}, {4, 1}, {4, 0}}));
+  EXPECT_EQ(h.route(3), cells({{0, 4},
+                               {1, 4},
+                               {2, 4},
+                               {3, 4},
+                               {4, 4},
+                               {4, 3},
+                               {4, 2},
+                               {4, 1},
+                               {4, 0}}));
   EXPECT_EQ(h.route(4), concat({column(4, 0, 5), row_cells(5, 5, 17)}));
   EXPECT_EQ(h.route(4).size(), 19u);
-  // Entry (0,4), straight then left at the second junction, then straight through the third.
+  // Entry (0,4), straight then left at the second junction, then straight
+  // through the third.
   EXPECT_EQ(h.route(2), concat({column(4, 0, 13), row_cells(13, 5, 17)}));
-  // Entry (0,12): its right turn meets the junction at cols 4-5, its left turn exits directly.
+  // Entry (0,12): its right turn meets the junction at cols 4-5, its left turn
+  // exits directly.
   EXPECT_EQ(h.route(10), concat({column(12, 0, 4), row_cells(4, 11, 0)}));
-  EXPECT_EQ(h.route(11), concat({column(12, 0, 4), row_cells(4, 11, 5), column(5, 3, 0)}));
+  EXPECT_EQ(h.route(11),
+            concat({column(12, 0, 4), row_cells(4, 11, 5), column(5, 3, 0)}));
   EXPECT_EQ(h.route(13), concat({column(12, 0, 5), row_cells(5, 13, 17)}));
   EXPECT_EQ(h.route(13).size(), 11u);
 
-  const std::set<std::pair<int, int>> expected_exits = {{0, 5},  {0, 13},  {4, 0},  {12, 0},
-                                                        {17, 4}, {17, 12}, {5, 17}, {13, 17}};
+  const std::set<std::pair<int, int>> expected_exits = {
+      {0, 5}, {0, 13}, {4, 0}, {12, 0}, {17, 4}, {17, 12}, {5, 17}, {13, 17}};
   std::set<std::pair<int, int>> exits;
   for (int id = 0; id < h.num_routes(); ++id)
     exits.insert({h.route(id).back().row, h.route(id).back().col});
   EXPECT_EQ(exits, expected_exits);
-  const std::vector<TjCell> entries =
-      cells({{0, 4}, {0, 12}, {5, 0}, {13, 0}, {17, 5}, {17, 13}, {4, 17}, {12, 17}});
+  const std::vector<TjCell> entries = cells(
+      {{0, 4}, {0, 12}, {5, 0}, {13, 0}, {17, 5}, {17, 13}, {4, 17}, {12, 17}});
   for (int k = 0; k < 8; ++k) EXPECT_EQ(h.entry(k), entries[k]);
 }
 
@@ -236,7 +251,8 @@ TEST(TrafficJunctionTest, InactiveCarsObserveZeros) {
   env->reset(0, 1);
   const EnvSpec& s = env->spec();
   for (int i = 0; i < s.max_agents; ++i) EXPECT_EQ(env->alive()[i], 0);
-  for (int j = 0; j < s.max_agents * s.dense_dim; ++j) EXPECT_EQ(env->dense_obs()[j], 0.f);
+  for (int j = 0; j < s.max_agents * s.dense_dim; ++j)
+    EXPECT_EQ(env->dense_obs()[j], 0.f);
   for (int j = 0; j < s.max_agents * s.sparse_slots; ++j) {
     EXPECT_EQ(env->sparse_weight()[j], 0.f);
     EXPECT_GE(env->sparse_index()[j], 0);
@@ -247,7 +263,8 @@ TEST(TrafficJunctionTest, InactiveCarsObserveZeros) {
 TEST(TrafficJunctionTest, HandWorkedObservation) {
   auto env = make_tj({{"difficulty", "easy"}, {"p_arrive", "0"}});
   env->reset(0, 1);
-  // Car 0 on route 1 (from the left) at (3,3), car 1 on route 0 (from the top) at (2,3).
+  // Car 0 on route 1 (from the left) at (3,3), car 1 on route 0 (from the top)
+  // at (2,3).
   env->place_car(0, 0, 1, 3, 0);
   env->place_car(0, 1, 0, 2, 0);
   const int slots = env->spec().sparse_slots;
@@ -281,7 +298,8 @@ TEST(TrafficJunctionTest, HandWorkedObservation) {
   // A car on the entry cell (0,3) sees padding above the grid as "outside".
   env->reset(0, 1);
   env->place_car(0, 0, 0, 0, 0);
-  const int classes2[9] = {outside, outside, outside, outside, 0, outside, outside, 1, outside};
+  const int classes2[9] = {outside, outside, outside, outside, 0,
+                           outside, outside, 1,       outside};
   for (int w = 0; w < 9; ++w) {
     EXPECT_EQ(env->sparse_index()[2 * w], w * v + classes2[w]);
     EXPECT_EQ(env->sparse_weight()[2 * w + 1], w == 4 ? 1.f : 0.f);
@@ -317,9 +335,10 @@ TEST(TrafficJunctionTest, BothEntriesSpawnOnFirstStep) {
 }
 
 TEST(TrafficJunctionTest, SpawningNeverExceedsMaxAgents) {
-  for (const Kv& kv : {Kv{{"difficulty", "hard"}, {"p_arrive", "1"}},
-                       Kv{{"difficulty", "medium"}, {"p_arrive", "1"}, {"max_agents", "3"}},
-                       Kv{{"difficulty", "easy"}, {"p_arrive", "1"}, {"max_steps", "200"}}}) {
+  for (const Kv& kv :
+       {Kv{{"difficulty", "hard"}, {"p_arrive", "1"}},
+        Kv{{"difficulty", "medium"}, {"p_arrive", "1"}, {"max_agents", "3"}},
+        Kv{{"difficulty", "easy"}, {"p_arrive", "1"}, {"max_steps", "200"}}}) {
     auto env = make_tj(kv, 4);
     const int n = env->spec().max_agents;
     Rng rng(5);
@@ -381,11 +400,13 @@ TEST(TrafficJunctionTest, CollisionPenaltyAndFailure) {
 }
 
 TEST(TrafficJunctionTest, SpawnOntoOccupiedEntryCollides) {
-  auto env = make_tj({{"difficulty", "easy"}, {"p_arrive", "1"}, {"max_agents", "2"}});
+  auto env =
+      make_tj({{"difficulty", "easy"}, {"p_arrive", "1"}, {"max_agents", "2"}});
   env->reset(0, 1);
   env->place_car(0, 0, 0, 0, 0);  // sits on entry (0,3)
   const int32_t brake[2] = {1, 1};
-  env->step(brake);  // entry 0 spawns car 1 on (0,3); entry 1 finds the grid full
+  env->step(
+      brake);  // entry 0 spawns car 1 on (0,3); entry 1 finds the grid full
   EXPECT_EQ(env->alive()[1], 1);
   EXPECT_EQ(env->car_route(0, 1), 0);
   EXPECT_NEAR(env->reward()[0], -10.01f, 1e-5);
@@ -410,7 +431,8 @@ TEST(TrafficJunctionTest, ExitingCarBecomesInactive) {
   EXPECT_EQ(r, -1);
   EXPECT_EQ(c, -1);
   const int slots = env->spec().sparse_slots;
-  for (int j = 0; j < slots; ++j) EXPECT_EQ(env->sparse_weight()[4 * slots + j], 0.f);
+  for (int j = 0; j < slots; ++j)
+    EXPECT_EQ(env->sparse_weight()[4 * slots + j], 0.f);
   EXPECT_EQ(env->dense_obs()[8], 0.f);
   EXPECT_EQ(env->dense_obs()[9], 0.f);
   const std::array<float, 5> m = metrics_of(*env, 0);
@@ -419,7 +441,8 @@ TEST(TrafficJunctionTest, ExitingCarBecomesInactive) {
 }
 
 TEST(TrafficJunctionTest, EpisodeLengthAndDone) {
-  auto env = make_tj({{"difficulty", "easy"}, {"max_steps", "5"}, {"p_arrive", "1"}}, 2);
+  auto env = make_tj(
+      {{"difficulty", "easy"}, {"max_steps", "5"}, {"p_arrive", "1"}}, 2);
   env->reset(0, 1);
   env->reset(1, 2);
   std::vector<int32_t> gas(10, 0);
@@ -479,8 +502,8 @@ struct Snapshot {
   std::vector<int64_t> index;
   std::vector<uint8_t> alive, done;
   bool operator==(const Snapshot& o) const {
-    return dense == o.dense && weight == o.weight && reward == o.reward && index == o.index &&
-           alive == o.alive && done == o.done;
+    return dense == o.dense && weight == o.weight && reward == o.reward &&
+           index == o.index && alive == o.alive && done == o.done;
   }
 };
 
@@ -502,7 +525,8 @@ Snapshot snapshot(const BatchedEnv& env, int e) {
 }
 
 TEST(TrafficJunctionTest, DeterministicPerSeed) {
-  // Env 1 of a batch of 3 must replay env 0 of a single batch, whatever the other envs do.
+  // Env 1 of a batch of 3 must replay env 0 of a single batch, whatever the
+  // other envs do.
   auto a = make_tj({{"difficulty", "hard"}, {"p_arrive", "0.3"}}, 1);
   auto b = make_tj({{"difficulty", "hard"}, {"p_arrive", "0.3"}}, 3);
   auto c = make_tj({{"difficulty", "hard"}, {"p_arrive", "0.3"}}, 1);
@@ -517,7 +541,8 @@ TEST(TrafficJunctionTest, DeterministicPerSeed) {
   bool differs = false;
   while (!a->done()[0]) {
     for (int i = 0; i < n; ++i) act_a[i] = static_cast<int32_t>(rng.below(2));
-    for (int i = 0; i < 3 * n; ++i) act_b[i] = static_cast<int32_t>(other.below(2));
+    for (int i = 0; i < 3 * n; ++i)
+      act_b[i] = static_cast<int32_t>(other.below(2));
     std::copy(act_a.begin(), act_a.end(), act_b.begin() + n);
     a->step(act_a.data());
     b->step(act_b.data());
@@ -531,8 +556,10 @@ TEST(TrafficJunctionTest, DeterministicPerSeed) {
 }
 
 TEST(TrafficJunctionTest, Curriculum) {
-  auto env = make_tj(
-      {{"p_arrive", "0.3"}, {"p_arrive_min", "0.1"}, {"curr_start", "10"}, {"curr_end", "20"}});
+  auto env = make_tj({{"p_arrive", "0.3"},
+                      {"p_arrive_min", "0.1"},
+                      {"curr_start", "10"},
+                      {"curr_end", "20"}});
   EXPECT_DOUBLE_EQ(env->arrival_rate(), 0.1);
   env->set_epoch(0);
   EXPECT_NEAR(env->arrival_rate(), 0.1, 1e-12);
@@ -545,7 +572,8 @@ TEST(TrafficJunctionTest, Curriculum) {
   env->set_epoch(500);
   EXPECT_NEAR(env->arrival_rate(), 0.3, 1e-12);
 
-  auto q = make_tj({{"p_arrive", "0.25"}, {"p_arrive_min", "0"}, {"curr_end", "3"}});
+  auto q =
+      make_tj({{"p_arrive", "0.25"}, {"p_arrive_min", "0"}, {"curr_end", "3"}});
   q->set_epoch(1);  // 0.0833 -> 0.08
   EXPECT_NEAR(q->arrival_rate(), 0.08, 1e-12);
   q->set_epoch(2);  // 0.1667 -> 0.16
@@ -556,27 +584,34 @@ TEST(TrafficJunctionTest, Curriculum) {
   EXPECT_DOUBLE_EQ(none->arrival_rate(), 0.2);
 }
 
-// Succeeds when building a Traffic Junction with `kv` is an InputError naming `key`.
-::testing::AssertionResult make_tj_rejects(const Kv& kv, const std::string& key) {
+// Succeeds when building a Traffic Junction with `kv` is an InputError naming
+// `key`.
+::testing::AssertionResult make_tj_rejects(const Kv& kv,
+                                           const std::string& key) {
   return ThrowsInputError([&] { make_tj(kv); }, key);
 }
 
 TEST(TrafficJunctionTest, ParameterValidation) {
   Params p = traffic_junction_params();
-  EXPECT_TRUE(ThrowsInputError([&] { p.set("difficulty", "extreme"); }, "difficulty"));
+  EXPECT_TRUE(
+      ThrowsInputError([&] { p.set("difficulty", "extreme"); }, "difficulty"));
   EXPECT_TRUE(ThrowsInputError([&] { p.set("p_arrive", "2"); }, "p_arrive"));
   EXPECT_TRUE(ThrowsInputError([&] { p.set("bogus", "1"); }, "bogus"));
   EXPECT_TRUE(ThrowsInputError([&] { p.set("vision", "4"); }, "vision"));
   EXPECT_TRUE(make_tj_rejects({{"p_arrive", "-0.5"}}, "p_arrive"));
-  EXPECT_TRUE(make_tj_rejects({{"curr_start", "5"}, {"curr_end", "2"}}, "curr_end"));
-  EXPECT_TRUE(make_tj_rejects({{"p_arrive", "0.3"}, {"p_arrive_min", "0.5"}, {"curr_end", "10"}},
-                              "p_arrive_min"));
+  EXPECT_TRUE(
+      make_tj_rejects({{"curr_start", "5"}, {"curr_end", "2"}}, "curr_end"));
+  EXPECT_TRUE(make_tj_rejects(
+      {{"p_arrive", "0.3"}, {"p_arrive_min", "0.5"}, {"curr_end", "10"}},
+      "p_arrive_min"));
   // Preset p_arrive (hard: 0.05) is the upper end of the curriculum.
-  EXPECT_TRUE(make_tj_rejects({{"difficulty", "hard"}, {"p_arrive_min", "0.1"}, {"curr_end", "10"}},
-                              "p_arrive_min"));
+  EXPECT_TRUE(make_tj_rejects(
+      {{"difficulty", "hard"}, {"p_arrive_min", "0.1"}, {"curr_end", "10"}},
+      "p_arrive_min"));
   EXPECT_TRUE(make_tj_rejects({{"p_arrive_min", "0.1"}}, "curr_end"));
-  EXPECT_TRUE(ThrowsInputError([&] { make_env("traffic_junction", traffic_junction_params(), 0); },
-                               "number of environments"));
+  EXPECT_TRUE(ThrowsInputError(
+      [&] { make_env("traffic_junction", traffic_junction_params(), 0); },
+      "number of environments"));
   EXPECT_NO_THROW(make_tj({{"max_agents", "7"}, {"vision", "0"}}));
 }
 

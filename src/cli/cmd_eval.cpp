@@ -11,7 +11,8 @@
 namespace tarmac::cli {
 
 void add_eval_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("eval", "Evaluate a checkpoint (decentralized execution)");
+  auto* cmd = app.add_subcommand(
+      "eval", "Evaluate a checkpoint (decentralized execution)");
   auto ckpt = std::make_shared<std::string>();
   auto episodes = std::make_shared<int>(1000);
   auto seed = std::make_shared<int64_t>(12345);
@@ -19,13 +20,20 @@ void add_eval_command(CLI::App& app) {
   auto greedy = std::make_shared<bool>(false);
   auto num_envs = std::make_shared<int>(100);
   auto threads = std::make_shared<int>(2);
-  cmd->add_option("--checkpoint", *ckpt, "checkpoint file (carries its config)")->required();
-  cmd->add_option("--episodes", *episodes, "number of episodes")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", *seed, "evaluation seed")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--checkpoint", *ckpt, "checkpoint file (carries its config)")
+      ->required();
+  cmd->add_option("--episodes", *episodes, "number of episodes")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", *seed, "evaluation seed")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", *json, "print one JSON object");
-  cmd->add_flag("--greedy", *greedy, "take the most likely action instead of sampling");
-  cmd->add_option("--num-envs", *num_envs, "parallel environments")->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", *threads, "batches evaluated at once (results do not depend on it)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--greedy", *greedy,
+                "take the most likely action instead of sampling");
+  cmd->add_option("--num-envs", *num_envs, "parallel environments")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", *threads,
+                  "batches evaluated at once (results do not depend on it)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([=] {
     set_compute_threads(1);
     CheckpointMeta meta = read_checkpoint_meta(*ckpt);
@@ -33,8 +41,9 @@ void add_eval_command(CLI::App& app) {
     auto probe = make_env(config.env_name(), config.env(), 1);
     Policy policy(config.policy_options(probe->spec()));
     load_checkpoint(*ckpt, policy, nullptr);
-    EvalResult r = evaluate(policy, config, *episodes, static_cast<uint64_t>(*seed), *greedy,
-                            *num_envs, *threads);
+    EvalResult r =
+        evaluate(policy, config, *episodes, static_cast<uint64_t>(*seed),
+                 *greedy, *num_envs, *threads);
     if (*json) {
       std::printf("%s\n", eval_result_json(r).c_str());
     } else {
@@ -43,7 +52,8 @@ void add_eval_command(CLI::App& app) {
       std::printf("mean_reward          %.4f\n", r.mean_reward);
       std::printf("mean_episode_length  %.2f\n", r.mean_episode_length);
       for (const auto& kv : r.env_metrics) {
-        if (kv.first != "success") std::printf("%-20s %.4f\n", kv.first.c_str(), kv.second);
+        if (kv.first != "success")
+          std::printf("%-20s %.4f\n", kv.first.c_str(), kv.second);
       }
     }
   });

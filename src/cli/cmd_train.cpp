@@ -18,7 +18,8 @@ void on_signal(int) { g_stop.store(true); }
 }  // namespace
 
 void add_train_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("train", "Train a policy; writes config, metrics, checkpoints");
+  auto* cmd = app.add_subcommand(
+      "train", "Train a policy; writes config, metrics, checkpoints");
   auto config_path = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto overrides = std::make_shared<std::vector<std::string>>();
@@ -26,24 +27,30 @@ void add_train_command(CLI::App& app) {
   auto quiet = std::make_shared<bool>(false);
   cmd->add_option("--config", *config_path, "YAML config file");
   cmd->add_option("--out", *out, "run directory")->required();
-  cmd->add_option("overrides", *overrides, "key=value overrides, e.g. model.comm=none");
-  cmd->add_flag("--resume", *resume, "continue the run in --out from its last checkpoint");
+  cmd->add_option("overrides", *overrides,
+                  "key=value overrides, e.g. model.comm=none");
+  cmd->add_flag("--resume", *resume,
+                "continue the run in --out from its last checkpoint");
   cmd->add_flag("--quiet", *quiet, "no progress output");
   cmd->callback([=] {
     Config config;
     if (*resume) {
       if (!config_path->empty() || !overrides->empty()) {
-        throw InputError("--resume takes the config stored in the checkpoint; drop --config and "
-                         "overrides");
+        throw InputError(
+            "--resume takes the config stored in the checkpoint; drop --config "
+            "and "
+            "overrides");
       }
     } else {
-      config = config_path->empty() ? Config::from_yaml("", "defaults", *overrides)
-                                    : Config::load(*config_path, *overrides);
+      config = config_path->empty()
+                   ? Config::from_yaml("", "defaults", *overrides)
+                   : Config::load(*config_path, *overrides);
     }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     Trainer trainer(config, *out, *resume, !*quiet);
-    if (!trainer.run(&g_stop)) throw std::runtime_error("interrupted; last checkpoint kept");
+    if (!trainer.run(&g_stop))
+      throw std::runtime_error("interrupted; last checkpoint kept");
   });
 }
 

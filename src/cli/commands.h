@@ -1,4 +1,5 @@
-// Subcommands of the `tarmac` command-line tool; each registers itself on the CLI11 app.
+// Subcommands of the `tarmac` command-line tool; each registers itself on the
+// CLI11 app.
 #ifndef TARMAC_CLI_COMMANDS_H_
 #define TARMAC_CLI_COMMANDS_H_
 

@@ -1,8 +1,8 @@
-// tarmac: command-line front end of the library. Each subcommand lives in its own file.
+// tarmac: command-line front end of the library. Each subcommand lives in its
+// own file.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "tarmac/util/params.h"
@@ -10,7 +10,8 @@
 
 int main(int argc, char** argv) {
   tarmac::tune_allocator();
-  CLI::App app{"tarmac: targeted multi-agent communication (TarMAC, Das et al. 2019)"};
+  CLI::App app{
+      "tarmac: targeted multi-agent communication (TarMAC, Das et al. 2019)"};
   app.require_subcommand(1);
   tarmac::cli::add_info_command(app);
   tarmac::cli::add_train_command(app);

@@ -1,16 +1,15 @@
 #include "tarmac/bench/bench.h"
 
 #include <sys/resource.h>
+#include <torch/torch.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
-
-#include <nlohmann/json.hpp>
-#include <torch/torch.h>
 
 #include "tarmac/envs/registry.h"
 #include "tarmac/train/config.h"
@@ -41,8 +40,10 @@ constexpr ModelVariant kModels[] = {{"none", "none", 1},
                                     {"tarmac1", "tarmac", 1},
                                     {"tarmac2", "tarmac", 2}};
 
-// Agent slot-steps per second of `env_name` with `params`, random actions, one core.
-double env_throughput(const std::string& env_name, const Params& params, double seconds) {
+// Agent slot-steps per second of `env_name` with `params`, random actions, one
+// core.
+double env_throughput(const std::string& env_name, const Params& params,
+                      double seconds) {
   const int e_count = 64;
   auto env = make_env(env_name, params, e_count);
   const EnvSpec& s = env->spec();
@@ -55,7 +56,8 @@ double env_throughput(const std::string& env_name, const Params& params, double 
   double elapsed = 0;
   while (elapsed < seconds) {
     for (int rep = 0; rep < 100; ++rep) {
-      for (auto& a : actions) a = static_cast<int32_t>(rng.below(s.num_actions));
+      for (auto& a : actions)
+        a = static_cast<int32_t>(rng.below(s.num_actions));
       env->step(actions.data());
       ++steps;
       for (int e = 0; e < e_count; ++e) {
@@ -67,7 +69,8 @@ double env_throughput(const std::string& env_name, const Params& params, double 
   return static_cast<double>(steps) * e_count * s.max_agents / elapsed;
 }
 
-// Sum over `threads` concurrent single-threaded products of [m x k] * [k x n], in GFLOP/s.
+// Sum over `threads` concurrent single-threaded products of [m x k] * [k x n],
+// in GFLOP/s.
 double concurrent_gemm(int m, int k, int n, int threads, double seconds) {
   std::vector<double> rates(threads);
   parallel_for(threads, threads, [&](int i) {
@@ -89,13 +92,17 @@ long peak_rss_kb() {
 
 BenchReport run_bench(const BenchOptions& options) {
   BenchReport report;
-  report.cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  report.cores =
+      static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   set_compute_threads(1);
   const double gemm_secs = options.quick ? 0.2 : 1.0;
-  // GRU-sized product of one shard on hard: 8 envs x 20 agents, [h || c] -> 3 gates.
+  // GRU-sized product of one shard on hard: 8 envs x 20 agents, [h || c] -> 3
+  // gates.
   report.gemm_gflops_1t = concurrent_gemm(160, 160, 384, 1, gemm_secs);
-  report.gemm_gflops_all = concurrent_gemm(160, 160, 384, report.cores, gemm_secs);
-  std::fprintf(stderr, "[bench] gemm 160x160x384: %.1f GFLOP/s on 1 core, %.1f on %d\n",
+  report.gemm_gflops_all =
+      concurrent_gemm(160, 160, 384, report.cores, gemm_secs);
+  std::fprintf(stderr,
+               "[bench] gemm 160x160x384: %.1f GFLOP/s on 1 core, %.1f on %d\n",
                report.gemm_gflops_1t, report.gemm_gflops_all, report.cores);
 
   const auto tmp = std::filesystem::temp_directory_path() /
@@ -103,9 +110,11 @@ BenchReport run_bench(const BenchOptions& options) {
   for (const char* difficulty : {"easy", "medium", "hard"}) {
     Params env = env_params("traffic_junction");
     env.set("difficulty", difficulty);
-    const double env_rate = env_throughput("traffic_junction", env, options.quick ? 0.2 : 1.0);
+    const double env_rate =
+        env_throughput("traffic_junction", env, options.quick ? 0.2 : 1.0);
     const std::string preset = std::string("tj_") + difficulty;
-    std::fprintf(stderr, "[bench] %s env: %.3g agent-steps/s\n", preset.c_str(), env_rate);
+    std::fprintf(stderr, "[bench] %s env: %.3g agent-steps/s\n", preset.c_str(),
+                 env_rate);
     if (std::string(difficulty) == "medium") {
       BenchCase c;
       c.name = preset;
@@ -115,18 +124,21 @@ BenchReport run_bench(const BenchOptions& options) {
     }
     for (const ModelVariant& m : kModels) {
       Config config;
-      config.apply_overrides({"env.difficulty=" + std::string(difficulty),
-                              "model.comm=" + std::string(m.comm),
-                              "model.rounds=" + std::to_string(m.rounds),
-                              "train.threads=" + std::to_string(options.threads)});
+      config.apply_overrides(
+          {"env.difficulty=" + std::string(difficulty),
+           "model.comm=" + std::string(m.comm),
+           "model.rounds=" + std::to_string(m.rounds),
+           "train.threads=" + std::to_string(options.threads)});
       BenchCase c;
       c.name = preset + "/" + m.name;
       c.env_agent_steps_per_s = env_rate;
       c.threads = options.threads;
-      Trainer trainer(config, (tmp / c.name).string(), /*resume=*/false, /*progress=*/false);
+      Trainer trainer(config, (tmp / c.name).string(), /*resume=*/false,
+                      /*progress=*/false);
       const EnvSpec spec = make_env(config.env_name(), config.env(), 1)->spec();
       const int num_envs = config.get_int("train.num_envs");
-      const double slots_per_episode = static_cast<double>(spec.max_agents) * spec.max_steps;
+      const double slots_per_episode =
+          static_cast<double>(spec.max_agents) * spec.max_steps;
       // Inference: one shard-sized batch per thread, no gradients.
       {
         torch::NoGradGuard no_grad;
@@ -138,21 +150,26 @@ BenchReport run_bench(const BenchOptions& options) {
           for (int e = 0; e < num_envs; ++e) env->reset(e, derive_seed(rep, e));
           collect_rollout(trainer.policy(), *env, rngs, false, false);
         }
-        c.infer_agent_steps_per_s = reps * num_envs * slots_per_episode / seconds_since(start);
+        c.infer_agent_steps_per_s =
+            reps * num_envs * slots_per_episode / seconds_since(start);
       }
       trainer.train_update(0);  // warm-up
       const int updates = options.quick ? 1 : 4;
       const auto start = Clock::now();
       for (int u = 1; u <= updates; ++u) trainer.train_update(u);
-      c.train_agent_steps_per_s = updates * num_envs * slots_per_episode / seconds_since(start);
+      c.train_agent_steps_per_s =
+          updates * num_envs * slots_per_episode / seconds_since(start);
       auto& policy = trainer.policy();
       c.flops_per_agent_step =
-          3.0 * (policy->actor_flops_per_agent(spec.max_agents) + policy->critic_flops_per_agent());
+          3.0 * (policy->actor_flops_per_agent(spec.max_agents) +
+                 policy->critic_flops_per_agent());
       c.train_gflops = c.flops_per_agent_step * c.train_agent_steps_per_s / 1e9;
       c.efficiency = c.train_gflops / report.gemm_gflops_all;
-      std::fprintf(stderr, "[bench] %-18s infer %.3g  train %.3g agent-steps/s  %.2f GFLOP/s  eff %.3f\n",
-                   c.name.c_str(), c.infer_agent_steps_per_s, c.train_agent_steps_per_s,
-                   c.train_gflops, c.efficiency);
+      std::fprintf(stderr,
+                   "[bench] %-18s infer %.3g  train %.3g agent-steps/s  %.2f "
+                   "GFLOP/s  eff %.3f\n",
+                   c.name.c_str(), c.infer_agent_steps_per_s,
+                   c.train_agent_steps_per_s, c.train_gflops, c.efficiency);
       report.cases.push_back(c);
     }
   }
@@ -186,19 +203,24 @@ std::string bench_json(const BenchReport& r) {
 std::string bench_table(const BenchReport& r) {
   std::ostringstream os;
   char line[256];
-  std::snprintf(line, sizeof(line), "gemm ceiling (160x160x384): %.1f GFLOP/s 1 core, %.1f GFLOP/s %d cores\n",
+  std::snprintf(line, sizeof(line),
+                "gemm ceiling (160x160x384): %.1f GFLOP/s 1 core, %.1f GFLOP/s "
+                "%d cores\n",
                 r.gemm_gflops_1t, r.gemm_gflops_all, r.cores);
   os << line;
-  std::snprintf(line, sizeof(line), "%-18s %12s %12s %12s %10s %9s %6s\n", "case", "env a-st/s",
-                "infer a-st/s", "train a-st/s", "GFLOP/s", "effic.", "thr");
+  std::snprintf(line, sizeof(line), "%-18s %12s %12s %12s %10s %9s %6s\n",
+                "case", "env a-st/s", "infer a-st/s", "train a-st/s", "GFLOP/s",
+                "effic.", "thr");
   os << line;
   for (const auto& c : r.cases) {
-    std::snprintf(line, sizeof(line), "%-18s %12.3g %12.3g %12.3g %10.2f %9.3f %6d\n",
-                  c.name.c_str(), c.env_agent_steps_per_s, c.infer_agent_steps_per_s,
-                  c.train_agent_steps_per_s, c.train_gflops, c.efficiency, c.threads);
+    std::snprintf(
+        line, sizeof(line), "%-18s %12.3g %12.3g %12.3g %10.2f %9.3f %6d\n",
+        c.name.c_str(), c.env_agent_steps_per_s, c.infer_agent_steps_per_s,
+        c.train_agent_steps_per_s, c.train_gflops, c.efficiency, c.threads);
     os << line;
   }
-  std::snprintf(line, sizeof(line), "peak resident memory: %.0f MiB\n", r.peak_rss_mb);
+  std::snprintf(line, sizeof(line), "peak resident memory: %.0f MiB\n",
+                r.peak_rss_mb);
   os << line;
   return os.str();
 }

@@ -1,12 +1,15 @@
-// The batched environment interface that every tarmac environment implements and that models and
-// trainers see (envpool style). One object simulates E independent environments, each with up to
-// N_max agents, in fixed-shape contiguous buffers laid out [env][agent][feature]. Agents that are
-// not in play are marked in an alive mask; their observations are zero and their actions ignored.
+// The batched environment interface that every tarmac environment implements
+// and that models and trainers see (envpool style). One object simulates E
+// independent environments, each with up to N_max agents, in fixed-shape
+// contiguous buffers laid out [env][agent][feature]. Agents that are not in
+// play are marked in an alive mask; their observations are zero and their
+// actions ignored.
 //
-// Observations are the concatenation of a dense part (`dense_dim` floats) and a sparse part, a
-// vector of `sparse_dim` entries given as `sparse_slots` (index, weight) pairs per agent (unused
-// slots carry weight 0). Sparse one-hots stay sparse all the way into the encoder, which gathers
-// embedding rows instead of multiplying a mostly-zero dense vector.
+// Observations are the concatenation of a dense part (`dense_dim` floats) and a
+// sparse part, a vector of `sparse_dim` entries given as `sparse_slots` (index,
+// weight) pairs per agent (unused slots carry weight 0). Sparse one-hots stay
+// sparse all the way into the encoder, which gathers embedding rows instead of
+// multiplying a mostly-zero dense vector.
 //
 // Environments never depend on LibTorch.
 #ifndef TARMAC_ENVS_ENV_H_
@@ -20,14 +23,14 @@ namespace tarmac {
 
 // Static shape of a batched environment.
 struct EnvSpec {
-  std::string name;       // registry name, e.g. "traffic_junction"
-  int num_envs = 0;       // E
-  int max_agents = 0;     // N_max
-  int num_actions = 0;    // size of every agent's discrete action space
-  int dense_dim = 0;      // dense observation features per agent
-  int sparse_slots = 0;   // (index, weight) pairs per agent
-  int sparse_dim = 0;     // size of the sparse part of the observation vector
-  int max_steps = 0;      // episode length limit
+  std::string name;      // registry name, e.g. "traffic_junction"
+  int num_envs = 0;      // E
+  int max_agents = 0;    // N_max
+  int num_actions = 0;   // size of every agent's discrete action space
+  int dense_dim = 0;     // dense observation features per agent
+  int sparse_slots = 0;  // (index, weight) pairs per agent
+  int sparse_dim = 0;    // size of the sparse part of the observation vector
+  int max_steps = 0;     // episode length limit
   // Full observation size: dense_dim + sparse_dim.
   int obs_dim() const { return dense_dim + sparse_dim; }
 };
@@ -40,36 +43,49 @@ class BatchedEnv {
   // Shape of this batch.
   virtual const EnvSpec& spec() const = 0;
 
-  // Starts a new episode in environment `e`, seeded by `seed`: the same seed always gives the same
-  // episode for the same actions, whatever happens in the other environments.
+  // Starts a new episode in environment `e`, seeded by `seed`: the same seed
+  // always gives the same episode for the same actions, whatever happens in the
+  // other environments.
   virtual void reset(int e, uint64_t seed) = 0;
 
-  // Applies `actions` (E*N_max ints, one per agent slot; entries of inactive agents and of finished
-  // environments are ignored) and advances every unfinished environment by one step.
+  // Applies `actions` (E*N_max ints, one per agent slot; entries of inactive
+  // agents and of finished environments are ignored) and advances every
+  // unfinished environment by one step.
   virtual void step(const int32_t* actions) = 0;
 
-  // Curriculum hook: called by the trainer at the start of each epoch (default: nothing).
+  // Curriculum hook: called by the trainer at the start of each epoch (default:
+  // nothing).
   virtual void set_epoch(int /*epoch*/) {}
 
   // Buffers of the current state, valid until the next reset or step.
-  const float* dense_obs() const { return dense_obs_.data(); }          // [E][N][dense_dim]
-  const int64_t* sparse_index() const { return sparse_index_.data(); }  // [E][N][slots]
-  const float* sparse_weight() const { return sparse_weight_.data(); }  // [E][N][slots]
-  const uint8_t* alive() const { return alive_.data(); }                // [E][N]: acts now
-  const float* reward() const { return reward_.data(); }                // [E][N]: of last step
-  const uint8_t* done() const { return done_.data(); }                  // [E]: episode over
-  // [E][N]: the slot holds an agent that entered at the last reset or step (a new agent, even if
-  // the slot was alive before); recurrent state and returns must not cross this boundary.
+  const float* dense_obs() const {
+    return dense_obs_.data();
+  }  // [E][N][dense_dim]
+  const int64_t* sparse_index() const {
+    return sparse_index_.data();
+  }  // [E][N][slots]
+  const float* sparse_weight() const {
+    return sparse_weight_.data();
+  }                                                       // [E][N][slots]
+  const uint8_t* alive() const { return alive_.data(); }  // [E][N]: acts now
+  const float* reward() const {
+    return reward_.data();
+  }                                                     // [E][N]: of last step
+  const uint8_t* done() const { return done_.data(); }  // [E]: episode over
+  // [E][N]: the slot holds an agent that entered at the last reset or step (a
+  // new agent, even if the slot was alive before); recurrent state and returns
+  // must not cross this boundary.
   const uint8_t* spawned() const { return spawned_.data(); }
-  int steps(int e) const { return steps_[e]; }                           // steps taken in env e
+  int steps(int e) const { return steps_[e]; }  // steps taken in env e
 
   // Names of the per-episode metrics this environment reports (e.g. "success").
   virtual std::vector<std::string> episode_metric_names() const = 0;
-  // Writes episode_metric_names().size() values describing the current episode of env `e`.
+  // Writes episode_metric_names().size() values describing the current episode
+  // of env `e`.
   virtual void episode_metrics(int e, float* out) const = 0;
 
-  // Grid position (row, col) of agent `i` in env `e`, or (-1, -1) when not applicable; used by
-  // replays and interpretation figures.
+  // Grid position (row, col) of agent `i` in env `e`, or (-1, -1) when not
+  // applicable; used by replays and interpretation figures.
   virtual void agent_position(int e, int i, int* row, int* col) const = 0;
 
  protected:

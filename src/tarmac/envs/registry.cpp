@@ -7,8 +7,9 @@
 namespace tarmac {
 namespace {
 
-// Built-in environments are listed here explicitly: self-registering objects in a static library
-// are dropped by the linker when nothing else references their translation unit.
+// Built-in environments are listed here explicitly: self-registering objects in
+// a static library are dropped by the linker when nothing else references their
+// translation unit.
 std::map<std::string, EnvRegistration>& registry() {
   static std::map<std::string, EnvRegistration> r = [] {
     std::map<std::string, EnvRegistration> m;
@@ -23,7 +24,8 @@ const EnvRegistration& find(const std::string& name) {
   if (it == registry().end()) {
     std::string known;
     for (const auto& kv : registry()) known += " " + kv.first;
-    throw InputError("unknown environment '" + name + "' (known:" + known + ")");
+    throw InputError("unknown environment '" + name + "' (known:" + known +
+                     ")");
   }
   return it->second;
 }
@@ -42,8 +44,8 @@ std::vector<std::string> env_names() {
 
 Params env_params(const std::string& name) { return find(name).params(); }
 
-std::unique_ptr<BatchedEnv> make_env(const std::string& name, const Params& params,
-                                     int num_envs) {
+std::unique_ptr<BatchedEnv> make_env(const std::string& name,
+                                     const Params& params, int num_envs) {
   if (num_envs < 1) throw InputError("number of environments must be >= 1");
   return find(name).create(params, num_envs);
 }

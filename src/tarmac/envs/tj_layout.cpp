@@ -20,7 +20,8 @@ TjDifficulty parse_tj_difficulty(const std::string& name) {
   if (name == "medium") return TjDifficulty::kMedium;
   if (name == "hard") return TjDifficulty::kHard;
   throw InputError("bad value '" + name +
-                   "' for traffic_junction key 'difficulty': expected one of: easy, medium, hard");
+                   "' for traffic_junction key 'difficulty': expected one of: "
+                   "easy, medium, hard");
 }
 
 const char* tj_difficulty_name(TjDifficulty difficulty) {
@@ -52,12 +53,17 @@ TjLayout::TjLayout(TjDifficulty difficulty) : difficulty_(difficulty) {
   switch (difficulty) {
     case TjDifficulty::kEasy: {
       const int m = size_ / 2;
-      build({{false, m, kTjSouth}, {true, m, kTjEast}}, {0, 1}, /*allow_turns=*/false);
+      build({{false, m, kTjSouth}, {true, m, kTjEast}}, {0, 1},
+            /*allow_turns=*/false);
       break;
     }
     case TjDifficulty::kMedium: {
-      // Lanes: col 6 south, row 7 east, col 7 north, row 6 west; entries top, left, bottom, right.
-      build({{false, 6, kTjSouth}, {true, 7, kTjEast}, {false, 7, kTjNorth}, {true, 6, kTjWest}},
+      // Lanes: col 6 south, row 7 east, col 7 north, row 6 west; entries top,
+      // left, bottom, right.
+      build({{false, 6, kTjSouth},
+             {true, 7, kTjEast},
+             {false, 7, kTjNorth},
+             {true, 6, kTjWest}},
             {0, 1, 2, 3}, /*allow_turns=*/true);
       break;
     }
@@ -83,8 +89,8 @@ bool TjLayout::is_junction(int row, int col) const {
   return (d & horizontal) && (d & vertical);
 }
 
-void TjLayout::build(const std::vector<Lane>& lanes, const std::vector<int>& entry_lanes,
-                     bool allow_turns) {
+void TjLayout::build(const std::vector<Lane>& lanes,
+                     const std::vector<int>& entry_lanes, bool allow_turns) {
   const int n = size_;
   lane_dirs_.assign(n * n, 0);
   for (const Lane& lane : lanes) {
@@ -118,7 +124,8 @@ void TjLayout::build(const std::vector<Lane>& lanes, const std::vector<int>& ent
     const int d1_count = allow_turns ? kNumDecisions : 1;
     for (int d1 = 0; d1 < d1_count; ++d1) {
       int junctions = 0;
-      std::vector<TjCell> first = drive(k, d1, kStraight, allow_turns, &junctions);
+      std::vector<TjCell> first =
+          drive(k, d1, kStraight, allow_turns, &junctions);
       if (junctions < 2) {
         routes_.push_back(std::move(first));
         route_entry_.push_back(k);
@@ -133,8 +140,9 @@ void TjLayout::build(const std::vector<Lane>& lanes, const std::vector<int>& ent
   }
 }
 
-// Drives from entry `entry`, taking decision d1 at the first junction met, d2 at the second and
-// going straight through any later one, until the next move would leave the grid.
+// Drives from entry `entry`, taking decision d1 at the first junction met, d2
+// at the second and going straight through any later one, until the next move
+// would leave the grid.
 std::vector<TjCell> TjLayout::drive(int entry, int d1, int d2, bool allow_turns,
                                     int* junctions) const {
   const int n = size_;
@@ -150,10 +158,12 @@ std::vector<TjCell> TjLayout::drive(int entry, int d1, int d2, bool allow_turns,
   for (;;) {
     const bool in_junction = is_junction(pos.row, pos.col);
     if (allow_turns && in_junction && !prev_in_junction) {
-      const int decision = *junctions == 0 ? d1 : (*junctions == 1 ? d2 : kStraight);
+      const int decision =
+          *junctions == 0 ? d1 : (*junctions == 1 ? d2 : kStraight);
       ++*junctions;
-      // Right-hand traffic on a 2x2 junction: a right turn leaves from the first junction cell;
-      // a left turn crosses one cell straight first, then turns inside the junction.
+      // Right-hand traffic on a 2x2 junction: a right turn leaves from the
+      // first junction cell; a left turn crosses one cell straight first, then
+      // turns inside the junction.
       if (decision == kRight) dir = (dir + 1) % 4;
       if (decision == kLeft) turn_left_next = true;
     } else if (turn_left_next) {
@@ -162,7 +172,8 @@ std::vector<TjCell> TjLayout::drive(int entry, int d1, int d2, bool allow_turns,
     }
     const TjCell next{pos.row + tj_drow(dir), pos.col + tj_dcol(dir)};
     if (!in_grid(next.row, next.col)) break;
-    // A layout bug (wrong lane direction or a loop) must never produce a silently odd route.
+    // A layout bug (wrong lane direction or a loop) must never produce a
+    // silently odd route.
     if (!(lane_dirs(next.row, next.col) & (1 << dir))) {
       throw std::logic_error("traffic junction route leaves its lane");
     }

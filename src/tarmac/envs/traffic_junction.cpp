@@ -60,7 +60,13 @@ Params traffic_junction_params() {
        -1,
        kMaxVision,
        {}},
-      {"max_steps", ParamType::kInt, "0", "episode length (0: preset 20/40/80)", 0, 1e6, {}},
+      {"max_steps",
+       ParamType::kInt,
+       "0",
+       "episode length (0: preset 20/40/80)",
+       0,
+       1e6,
+       {}},
       {"p_arrive_min",
        ParamType::kDouble,
        "-1",
@@ -90,10 +96,12 @@ EnvRegistration traffic_junction_registration() {
   EnvRegistration reg;
   reg.name = "traffic_junction";
   reg.description =
-      "Traffic Junction (IC3Net): cars on fixed routes gas or brake to cross junctions without "
+      "Traffic Junction (IC3Net): cars on fixed routes gas or brake to cross "
+      "junctions without "
       "collisions";
   reg.params = traffic_junction_params;
-  reg.create = [](const Params& params, int num_envs) -> std::unique_ptr<BatchedEnv> {
+  reg.create = [](const Params& params,
+                  int num_envs) -> std::unique_ptr<BatchedEnv> {
     return std::make_unique<TrafficJunctionEnv>(params, num_envs);
   };
   return reg;
@@ -101,36 +109,42 @@ EnvRegistration traffic_junction_registration() {
 
 TrafficJunctionEnv::TrafficJunctionEnv(const Params& params, int num_envs)
     : layout_(parse_tj_difficulty(params.get_string("difficulty"))) {
-  if (num_envs < 1) throw InputError("traffic_junction: number of environments must be >= 1");
+  if (num_envs < 1)
+    throw InputError("traffic_junction: number of environments must be >= 1");
   const TjPreset preset = tj_preset(layout_.difficulty());
 
-  // Params only checks values that were set; defaults and hand-built tables are re-checked here.
+  // Params only checks values that were set; defaults and hand-built tables are
+  // re-checked here.
   const int max_agents = params.get_int("max_agents");
   if (max_agents < 0 || max_agents > kMaxAgentsLimit) {
-    bad("key 'max_agents'",
-        "must be 0 (preset) or in [1, " + std::to_string(kMaxAgentsLimit) + "]");
+    bad("key 'max_agents'", "must be 0 (preset) or in [1, " +
+                                std::to_string(kMaxAgentsLimit) + "]");
   }
   const double p_arrive = params.get_double("p_arrive");
   if (!(p_arrive == -1 || (p_arrive >= 0 && p_arrive <= 1))) {
-    bad("key 'p_arrive'", "must be -1 (preset) or in [0, 1], got " + fmt_number(p_arrive));
+    bad("key 'p_arrive'",
+        "must be -1 (preset) or in [0, 1], got " + fmt_number(p_arrive));
   }
   const int vision = params.get_int("vision");
   if (vision < -1 || vision > kMaxVision) {
-    bad("key 'vision'", "must be -1 (preset) or in [0, 3], got " + std::to_string(vision));
+    bad("key 'vision'",
+        "must be -1 (preset) or in [0, 3], got " + std::to_string(vision));
   }
   const int max_steps = params.get_int("max_steps");
   if (max_steps < 0) bad("key 'max_steps'", "must be 0 (preset) or >= 1");
   const double p_min = params.get_double("p_arrive_min");
   if (!(p_min == -1 || (p_min >= 0 && p_min <= 1))) {
-    bad("key 'p_arrive_min'", "must be -1 (no curriculum) or in [0, 1], got " + fmt_number(p_min));
+    bad("key 'p_arrive_min'",
+        "must be -1 (no curriculum) or in [0, 1], got " + fmt_number(p_min));
   }
   curr_start_ = params.get_int("curr_start");
   curr_end_ = params.get_int("curr_end");
   if (curr_start_ < 0) bad("key 'curr_start'", "must be >= 0");
   if (curr_end_ < curr_start_) {
-    bad("keys 'curr_start' and 'curr_end'", "curr_end (" + std::to_string(curr_end_) +
-                                                ") must not be before curr_start (" +
-                                                std::to_string(curr_start_) + ")");
+    bad("keys 'curr_start' and 'curr_end'",
+        "curr_end (" + std::to_string(curr_end_) +
+            ") must not be before curr_start (" + std::to_string(curr_start_) +
+            ")");
   }
 
   p_arrive_ = p_arrive < 0 ? preset.p_arrive : p_arrive;
@@ -138,11 +152,12 @@ TrafficJunctionEnv::TrafficJunctionEnv(const Params& params, int num_envs)
   p_arrive_min_ = p_min;
   if (p_arrive_min_ >= 0) {
     if (p_arrive_min_ > p_arrive_) {
-      bad("keys 'p_arrive_min' and 'p_arrive'", "p_arrive_min (" + fmt_number(p_arrive_min_) +
-                                                    ") must not exceed p_arrive (" +
-                                                    fmt_number(p_arrive_) + ")");
+      bad("keys 'p_arrive_min' and 'p_arrive'",
+          "p_arrive_min (" + fmt_number(p_arrive_min_) +
+              ") must not exceed p_arrive (" + fmt_number(p_arrive_) + ")");
     }
-    // A curriculum with no length is almost certainly a forgotten curr_end, not "no curriculum".
+    // A curriculum with no length is almost certainly a forgotten curr_end, not
+    // "no curriculum".
     if (curr_end_ <= curr_start_) {
       bad("keys 'p_arrive_min', 'curr_start' and 'curr_end'",
           "a curriculum (p_arrive_min >= 0) needs curr_end > curr_start");
@@ -165,7 +180,8 @@ TrafficJunctionEnv::TrafficJunctionEnv(const Params& params, int num_envs)
   spec_.sparse_slots = 2 * window_;
   spec_.sparse_dim = window_ * vocab_;
   spec_.max_steps = max_steps > 0 ? max_steps : preset.max_steps;
-  route_scale_ = layout_.num_routes() > 1 ? 1.f / (layout_.num_routes() - 1) : 0.f;
+  route_scale_ =
+      layout_.num_routes() > 1 ? 1.f / (layout_.num_routes() - 1) : 0.f;
 
   pad_class_.assign(pad_cells_, num_road);
   for (int r = 0; r < layout_.size(); ++r) {
@@ -176,7 +192,8 @@ TrafficJunctionEnv::TrafficJunctionEnv(const Params& params, int num_envs)
   }
   window_offset_.clear();
   for (int dr = -vision_; dr <= vision_; ++dr) {
-    for (int dc = -vision_; dc <= vision_; ++dc) window_offset_.push_back(dr * pad_size_ + dc);
+    for (int dc = -vision_; dc <= vision_; ++dc)
+      window_offset_.push_back(dr * pad_size_ + dc);
   }
   route_begin_.assign(1, 0);
   route_cells_.clear();
@@ -219,7 +236,8 @@ void TrafficJunctionEnv::reset(int e, uint64_t seed) {
     last_action_[s] = 0;
     reward_[s] = 0.f;
   }
-  std::fill_n(occupancy_.begin() + static_cast<size_t>(e) * pad_cells_, pad_cells_, 0);
+  std::fill_n(occupancy_.begin() + static_cast<size_t>(e) * pad_cells_,
+              pad_cells_, 0);
   active_count_[e] = 0;
   collided_[e] = 0;
   collisions_[e] = 0;
@@ -246,9 +264,10 @@ void TrafficJunctionEnv::step(const int32_t* actions) {
       if (!alive_[s]) continue;
       const int32_t a = actions[s];
       if (a != kGas && a != kBrake) {
-        throw std::out_of_range("traffic_junction: action " + std::to_string(a) + " of agent " +
-                                std::to_string(i) + " in env " + std::to_string(e) +
-                                " is not 0 (gas) or 1 (brake)");
+        throw std::out_of_range(
+            "traffic_junction: action " + std::to_string(a) + " of agent " +
+            std::to_string(i) + " in env " + std::to_string(e) +
+            " is not 0 (gas) or 1 (brake)");
       }
       ++tau_[s];
       last_action_[s] = static_cast<uint8_t>(a);
@@ -280,7 +299,8 @@ void TrafficJunctionEnv::step(const int32_t* actions) {
         if (!alive_[base + i] && pick-- == 0) break;
       }
       const int r = layout_.first_route(k) +
-                    static_cast<int>(rng.below(static_cast<uint32_t>(layout_.routes_of_entry(k))));
+                    static_cast<int>(rng.below(
+                        static_cast<uint32_t>(layout_.routes_of_entry(k))));
       const size_t s = base + i;
       alive_[s] = 1;
       spawned_[s] = 1;
@@ -357,17 +377,20 @@ void TrafficJunctionEnv::set_epoch(int epoch) {
   } else if (epoch >= curr_end_) {
     p_arrive_now_ = p_arrive_;
   } else {
-    const double exact = p_arrive_min_ + (p_arrive_ - p_arrive_min_) *
-                                             static_cast<double>(epoch - curr_start_) /
-                                             static_cast<double>(curr_end_ - curr_start_);
+    const double exact =
+        p_arrive_min_ + (p_arrive_ - p_arrive_min_) *
+                            static_cast<double>(epoch - curr_start_) /
+                            static_cast<double>(curr_end_ - curr_start_);
     // The epsilon keeps exact multiples such as 0.3 from rounding down to 0.29.
-    p_arrive_now_ = std::floor(exact / kCurriculumQuantum + 1e-9) * kCurriculumQuantum;
+    p_arrive_now_ =
+        std::floor(exact / kCurriculumQuantum + 1e-9) * kCurriculumQuantum;
     p_arrive_now_ = std::max(p_arrive_now_, p_arrive_min_);
   }
 }
 
 std::vector<std::string> TrafficJunctionEnv::episode_metric_names() const {
-  return {"success", "collisions", "cars_spawned", "cars_completed", "mean_active"};
+  return {"success", "collisions", "cars_spawned", "cars_completed",
+          "mean_active"};
 }
 
 void TrafficJunctionEnv::episode_metrics(int e, float* out) const {
@@ -376,10 +399,13 @@ void TrafficJunctionEnv::episode_metrics(int e, float* out) const {
   out[2] = static_cast<float>(cars_spawned_[e]);
   out[3] = static_cast<float>(completed_[e]);
   out[4] =
-      steps_[e] > 0 ? static_cast<float>(static_cast<double>(active_sum_[e]) / steps_[e]) : 0.f;
+      steps_[e] > 0
+          ? static_cast<float>(static_cast<double>(active_sum_[e]) / steps_[e])
+          : 0.f;
 }
 
-void TrafficJunctionEnv::agent_position(int e, int i, int* row, int* col) const {
+void TrafficJunctionEnv::agent_position(int e, int i, int* row,
+                                        int* col) const {
   const int c = cell_[slot(e, i)];
   if (c < 0) {
     *row = -1;
@@ -390,19 +416,26 @@ void TrafficJunctionEnv::agent_position(int e, int i, int* row, int* col) const 
   *col = c % pad_size_ - vision_;
 }
 
-int TrafficJunctionEnv::car_route(int e, int i) const { return route_[slot(e, i)]; }
+int TrafficJunctionEnv::car_route(int e, int i) const {
+  return route_[slot(e, i)];
+}
 
-int TrafficJunctionEnv::car_route_position(int e, int i) const { return pos_[slot(e, i)]; }
+int TrafficJunctionEnv::car_route_position(int e, int i) const {
+  return pos_[slot(e, i)];
+}
 
-void TrafficJunctionEnv::place_car(int e, int i, int route_id, int position, int tau) {
+void TrafficJunctionEnv::place_car(int e, int i, int route_id, int position,
+                                   int tau) {
   if (e < 0 || e >= spec_.num_envs || i < 0 || i >= spec_.max_agents) {
-    throw std::out_of_range("traffic_junction place_car: no car slot (" + std::to_string(e) + ", " +
-                            std::to_string(i) + ")");
+    throw std::out_of_range("traffic_junction place_car: no car slot (" +
+                            std::to_string(e) + ", " + std::to_string(i) + ")");
   }
   if (route_id < 0 || route_id >= layout_.num_routes() || position < 0 ||
-      position >= route_begin_[route_id + 1] - route_begin_[route_id] || tau < 0) {
-    throw std::out_of_range("traffic_junction place_car: bad route " + std::to_string(route_id) +
-                            ", position " + std::to_string(position) + " or tau " +
+      position >= route_begin_[route_id + 1] - route_begin_[route_id] ||
+      tau < 0) {
+    throw std::out_of_range("traffic_junction place_car: bad route " +
+                            std::to_string(route_id) + ", position " +
+                            std::to_string(position) + " or tau " +
                             std::to_string(tau));
   }
   uint16_t* occ = &occupancy_[static_cast<size_t>(e) * pad_cells_];

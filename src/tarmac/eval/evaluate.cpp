@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <limits>
-
 #include <nlohmann/json.hpp>
 
 #include "tarmac/envs/registry.h"
@@ -13,12 +12,13 @@
 namespace tarmac {
 
 uint64_t eval_episode_seed(uint64_t seed, uint64_t index) {
-  // The salt separates evaluation streams from training streams derive_seed(seed, update).
+  // The salt separates evaluation streams from training streams
+  // derive_seed(seed, update).
   return derive_seed(derive_seed(seed, 0xE7A1'0000'0000'0000ULL), index);
 }
 
-EvalResult evaluate(Policy& policy, const Config& config, int episodes, uint64_t seed,
-                    bool greedy, int num_envs, int threads) {
+EvalResult evaluate(Policy& policy, const Config& config, int episodes,
+                    uint64_t seed, bool greedy, int num_envs, int threads) {
   struct Batch {
     std::vector<double> metric_sums;
     double reward = 0, length = 0;
@@ -44,7 +44,8 @@ EvalResult evaluate(Policy& policy, const Config& config, int episodes, uint64_t
       env->reset(e, derive_seed(s, 0));
       rngs.emplace_back(derive_seed(s, 1));
     }
-    Rollout r = collect_rollout(policy, *env, rngs, greedy, /*with_grad=*/false);
+    Rollout r =
+        collect_rollout(policy, *env, rngs, greedy, /*with_grad=*/false);
     Batch& res = out[b];
     res.metric_sums.assign(names.size(), 0.0);
     std::vector<float> m(names.size());
@@ -58,7 +59,8 @@ EvalResult evaluate(Policy& policy, const Config& config, int episodes, uint64_t
   EvalResult result;
   result.episodes = std::max(0, episodes);
   std::vector<double> sums(names.size(), 0.0);
-  for (const Batch& b : out) {  // batch order, so the sums do not depend on the thread count
+  for (const Batch& b :
+       out) {  // batch order, so the sums do not depend on the thread count
     for (size_t j = 0; j < sums.size(); ++j) sums[j] += b.metric_sums[j];
     result.mean_reward += b.reward;
     result.mean_episode_length += b.length;
@@ -66,7 +68,8 @@ EvalResult evaluate(Policy& policy, const Config& config, int episodes, uint64_t
   if (result.episodes > 0) {
     result.mean_reward /= result.episodes;
     result.mean_episode_length /= result.episodes;
-    for (size_t j = 0; j < names.size(); ++j) result.env_metrics[names[j]] = sums[j] / result.episodes;
+    for (size_t j = 0; j < names.size(); ++j)
+      result.env_metrics[names[j]] = sums[j] / result.episodes;
     auto it = result.env_metrics.find("success");
     if (it != result.env_metrics.end()) result.success_rate = it->second;
   }

@@ -1,5 +1,6 @@
-// Decentralized evaluation: every agent acts from its own observations and the messages it
-// receives (the critic is not used), on episode seeds disjoint from the training seeds.
+// Decentralized evaluation: every agent acts from its own observations and the
+// messages it receives (the critic is not used), on episode seeds disjoint from
+// the training seeds.
 #ifndef TARMAC_EVAL_EVALUATE_H_
 #define TARMAC_EVAL_EVALUATE_H_
 
@@ -16,22 +17,25 @@ namespace tarmac {
 struct EvalResult {
   int episodes = 0;
   double success_rate = 0;
-  double mean_reward = 0;           // sum over agents and steps, per episode
-  double mean_episode_length = 0;   // steps
-  std::map<std::string, double> env_metrics;  // mean of every per-episode metric of the env
+  double mean_reward = 0;          // sum over agents and steps, per episode
+  double mean_episode_length = 0;  // steps
+  std::map<std::string, double>
+      env_metrics;  // mean of every per-episode metric of the env
 };
 
-// Seed of evaluation episode `index` under evaluation seed `seed` (environment and action draws
-// are derived from it); never equal to a training episode's seed in practice.
+// Seed of evaluation episode `index` under evaluation seed `seed` (environment
+// and action draws are derived from it); never equal to a training episode's
+// seed in practice.
 uint64_t eval_episode_seed(uint64_t seed, uint64_t index);
 
-// Runs `episodes` episodes of the config's environment with `policy`, `num_envs` at a time, up
-// to `threads` batches at once. Episode k depends only on (seed, k), so results do not depend on
-// num_envs or threads.
-EvalResult evaluate(Policy& policy, const Config& config, int episodes, uint64_t seed,
-                    bool greedy, int num_envs, int threads = 2);
+// Runs `episodes` episodes of the config's environment with `policy`,
+// `num_envs` at a time, up to `threads` batches at once. Episode k depends only
+// on (seed, k), so results do not depend on num_envs or threads.
+EvalResult evaluate(Policy& policy, const Config& config, int episodes,
+                    uint64_t seed, bool greedy, int num_envs, int threads = 2);
 
-// The result as one JSON object (success_rate, mean_reward, mean_episode_length, episodes, ...).
+// The result as one JSON object (success_rate, mean_reward,
+// mean_episode_length, episodes, ...).
 std::string eval_result_json(const EvalResult& r);
 
 }  // namespace tarmac

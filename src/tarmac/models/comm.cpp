@@ -7,11 +7,14 @@
 namespace tarmac {
 namespace {
 
-// Mixing matrix [E, N, N] with weight 1/count over the allowed senders of each alive receiver.
+// Mixing matrix [E, N, N] with weight 1/count over the allowed senders of each
+// alive receiver.
 torch::Tensor uniform_weights(const torch::Tensor& alive, bool exclude_self) {
   const int64_t n = alive.size(1);
-  torch::Tensor allowed = alive.unsqueeze(1) * alive.unsqueeze(2);  // recv x send, both alive
-  if (exclude_self) allowed = allowed * (1 - torch::eye(n, alive.options())).unsqueeze(0);
+  torch::Tensor allowed =
+      alive.unsqueeze(1) * alive.unsqueeze(2);  // recv x send, both alive
+  if (exclude_self)
+    allowed = allowed * (1 - torch::eye(n, alive.options())).unsqueeze(0);
   torch::Tensor count = allowed.sum(2, /*keepdim=*/true).clamp_min(1);
   return allowed / count;
 }
@@ -22,11 +25,13 @@ CommOutput NoComm::forward(const torch::Tensor& h, const torch::Tensor& alive) {
   return {torch::zeros({h.size(0), h.size(1), 0}, h.options()), {}};
 }
 
-MeanComm::MeanComm(int hidden, int value_dim) : hidden_(hidden), value_dim_(value_dim) {
+MeanComm::MeanComm(int hidden, int value_dim)
+    : hidden_(hidden), value_dim_(value_dim) {
   value_ = register_module("value", torch::nn::Linear(hidden, value_dim));
 }
 
-CommOutput MeanComm::forward(const torch::Tensor& h, const torch::Tensor& alive) {
+CommOutput MeanComm::forward(const torch::Tensor& h,
+                             const torch::Tensor& alive) {
   torch::Tensor w = uniform_weights(alive, /*exclude_self=*/false);
   return {torch::bmm(w, value_->forward(h)), {w}};
 }
@@ -39,9 +44,11 @@ CommNetComm::CommNetComm(int hidden) : hidden_(hidden) {
   map_ = register_module("map", torch::nn::Linear(hidden, hidden));
 }
 
-CommOutput CommNetComm::forward(const torch::Tensor& h, const torch::Tensor& alive) {
+CommOutput CommNetComm::forward(const torch::Tensor& h,
+                                const torch::Tensor& alive) {
   torch::Tensor w = uniform_weights(alive, /*exclude_self=*/true);
-  // Mixing first, then the linear map: W mean(h) == mean(W h) without the bias for empty rows.
+  // Mixing first, then the linear map: W mean(h) == mean(W h) without the bias
+  // for empty rows.
   torch::Tensor mixed = torch::bmm(w, h);
   torch::Tensor has_sender = (w.sum(2, true) > 0).to(h.dtype());
   return {map_->forward(mixed) * has_sender, {w}};
@@ -52,30 +59,40 @@ double CommNetComm::flops_per_agent(int n) const {
 }
 
 TarmacComm::TarmacComm(int hidden, int key_dim, int value_dim, int rounds)
-    : hidden_(hidden), key_dim_(key_dim), value_dim_(value_dim), rounds_(rounds) {
-  kqv_ = register_module("kqv", torch::nn::Linear(hidden, 2 * key_dim + value_dim));
+    : hidden_(hidden),
+      key_dim_(key_dim),
+      value_dim_(value_dim),
+      rounds_(rounds) {
+  kqv_ = register_module("kqv",
+                         torch::nn::Linear(hidden, 2 * key_dim + value_dim));
   if (rounds_ > 1) {
-    next_state_ = register_module("next_state", torch::nn::Linear(value_dim + hidden, hidden));
+    next_state_ = register_module(
+        "next_state", torch::nn::Linear(value_dim + hidden, hidden));
   }
 }
 
-CommOutput TarmacComm::forward(const torch::Tensor& h, const torch::Tensor& alive) {
+CommOutput TarmacComm::forward(const torch::Tensor& h,
+                               const torch::Tensor& alive) {
   CommOutput out;
   const double scale = 1.0 / std::sqrt(static_cast<double>(key_dim_));
-  // -1e9 rather than -inf keeps rows of environments with no alive agent finite.
-  torch::Tensor sender_mask = alive.unsqueeze(1);                // [E, 1, N]
-  torch::Tensor pair_mask = alive.unsqueeze(2) * sender_mask;   // [E, N, N]
+  // -1e9 rather than -inf keeps rows of environments with no alive agent
+  // finite.
+  torch::Tensor sender_mask = alive.unsqueeze(1);              // [E, 1, N]
+  torch::Tensor pair_mask = alive.unsqueeze(2) * sender_mask;  // [E, N, N]
   torch::Tensor blocked = (sender_mask == 0);
   torch::Tensor state = h;
   torch::Tensor c;
   for (int r = 0; r < rounds_; ++r) {
-    if (r > 0) state = torch::tanh(next_state_->forward(torch::cat({c, state}, 2)));
+    if (r > 0)
+      state = torch::tanh(next_state_->forward(torch::cat({c, state}, 2)));
     torch::Tensor kqv = kqv_->forward(state);
     torch::Tensor k = kqv.narrow(2, 0, key_dim_);
     torch::Tensor q = kqv.narrow(2, key_dim_, key_dim_);
     torch::Tensor v = kqv.narrow(2, 2 * key_dim_, value_dim_);
-    torch::Tensor scores = torch::bmm(q, k.transpose(1, 2)) * scale;  // [E, recv, send]
-    torch::Tensor alpha = torch::softmax(scores.masked_fill(blocked, -1e9), 2) * pair_mask;
+    torch::Tensor scores =
+        torch::bmm(q, k.transpose(1, 2)) * scale;  // [E, recv, send]
+    torch::Tensor alpha =
+        torch::softmax(scores.masked_fill(blocked, -1e9), 2) * pair_mask;
     c = torch::bmm(alpha, v);
     out.weights.push_back(alpha);
   }
@@ -92,10 +109,12 @@ double TarmacComm::flops_per_agent(int n) const {
 
 std::shared_ptr<CommModule> make_comm(const CommOptions& o) {
   if (o.kind == "none") return std::make_shared<NoComm>();
-  if (o.kind == "mean") return std::make_shared<MeanComm>(o.hidden, o.value_dim);
+  if (o.kind == "mean")
+    return std::make_shared<MeanComm>(o.hidden, o.value_dim);
   if (o.kind == "commnet") return std::make_shared<CommNetComm>(o.hidden);
   if (o.kind == "tarmac") {
-    return std::make_shared<TarmacComm>(o.hidden, o.key_dim, o.value_dim, o.rounds);
+    return std::make_shared<TarmacComm>(o.hidden, o.key_dim, o.value_dim,
+                                        o.rounds);
   }
   throw InputError("unknown communication module '" + o.kind +
                    "' (known: none mean commnet tarmac)");

@@ -1,7 +1,8 @@
-// Observation encoder: maps an agent's observation (dense features plus sparse (index, weight)
-// pairs, see envs/env.h) to a feature vector. The sparse part is encoded by gathering and summing
-// embedding rows (an EmbeddingBag), which equals a dense linear layer over the one-hot vector at a
-// fraction of the cost.
+// Observation encoder: maps an agent's observation (dense features plus sparse
+// (index, weight) pairs, see envs/env.h) to a feature vector. The sparse part
+// is encoded by gathering and summing embedding rows (an EmbeddingBag), which
+// equals a dense linear layer over the one-hot vector at a fraction of the
+// cost.
 #ifndef TARMAC_MODELS_ENCODER_H_
 #define TARMAC_MODELS_ENCODER_H_
 
@@ -18,15 +19,17 @@ struct ObsBatch {
 
 class SparseEncoderImpl : public torch::nn::Module {
  public:
-  // Encoder for observations with `dense_dim` dense features and a sparse part of size
-  // `sparse_dim`, producing `out_dim` features.
+  // Encoder for observations with `dense_dim` dense features and a sparse part
+  // of size `sparse_dim`, producing `out_dim` features.
   SparseEncoderImpl(int dense_dim, int sparse_dim, int out_dim);
 
-  // relu(W_dense x_dense + W_sparse x_sparse + b), with W_sparse x_sparse computed as the weighted
-  // sum of the embedding rows named by the sparse indices. Returns [M, out_dim].
+  // relu(W_dense x_dense + W_sparse x_sparse + b), with W_sparse x_sparse
+  // computed as the weighted sum of the embedding rows named by the sparse
+  // indices. Returns [M, out_dim].
   torch::Tensor forward(const ObsBatch& obs);
 
-  // Floating-point operations per row (multiply-adds counted as 2), for benchmarks.
+  // Floating-point operations per row (multiply-adds counted as 2), for
+  // benchmarks.
   double flops_per_row(int slots) const;
 
  private:

@@ -1,13 +1,13 @@
-// The agent policy of paper section 4: observation encoder, 1-layer GRU (hidden 128), action head,
-// and a communication module; parameters are shared by all agents. Plus the centralized critic,
-// used only in training.
+// The agent policy of paper section 4: observation encoder, 1-layer GRU (hidden
+// 128), action head, and a communication module; parameters are shared by all
+// agents. Plus the centralized critic, used only in training.
 #ifndef TARMAC_MODELS_POLICY_H_
 #define TARMAC_MODELS_POLICY_H_
 
+#include <torch/torch.h>
+
 #include <memory>
 #include <vector>
-
-#include <torch/torch.h>
 
 #include "tarmac/envs/env.h"
 #include "tarmac/models/comm.h"
@@ -25,7 +25,8 @@ struct PolicyOptions {
   CommOptions comm;
 };
 
-// Recurrent state carried between steps: hidden states and the message each agent will read.
+// Recurrent state carried between steps: hidden states and the message each
+// agent will read.
 struct PolicyState {
   torch::Tensor h;        // [E, N, H]
   torch::Tensor message;  // [E, N, C]
@@ -45,20 +46,24 @@ class PolicyImpl : public torch::nn::Module {
   // Zero state for `num_envs` x `max_agents` agents.
   PolicyState initial_state(int num_envs, int max_agents) const;
 
-  // One decentralized step: h^t = GRU([enc(o^t) || c^t], h^{t-1}) for alive agents (zero for
-  // inactive ones, so an agent that enters starts from a blank state), action logits from h^t, and
-  // the messages sent at t aggregated into c^{t+1}. `alive` is a float 0/1 mask [E, N].
-  PolicyStep step(const ObsBatch& obs, const torch::Tensor& alive, const PolicyState& state);
+  // One decentralized step: h^t = GRU([enc(o^t) || c^t], h^{t-1}) for alive
+  // agents (zero for inactive ones, so an agent that enters starts from a blank
+  // state), action logits from h^t, and the messages sent at t aggregated into
+  // c^{t+1}. `alive` is a float 0/1 mask [E, N].
+  PolicyStep step(const ObsBatch& obs, const torch::Tensor& alive,
+                  const PolicyState& state);
 
-  // Centralized critic: V_i from agent i's hidden state and the mean, over the other alive agents
-  // of the same environment, of their hidden states and one-hot actions. Agent i's own action is
-  // left out so that V_i is a valid baseline for i's policy gradient. h [T, E, N, H], actions
-  // [T, E, N] int64, alive [T, E, N] float; returns [T, E, N].
+  // Centralized critic: V_i from agent i's hidden state and the mean, over the
+  // other alive agents of the same environment, of their hidden states and
+  // one-hot actions. Agent i's own action is left out so that V_i is a valid
+  // baseline for i's policy gradient. h [T, E, N, H], actions [T, E, N] int64,
+  // alive [T, E, N] float; returns [T, E, N].
   torch::Tensor value(const torch::Tensor& h, const torch::Tensor& actions,
                       const torch::Tensor& alive);
 
   const PolicyOptions& options() const { return options_; }
-  // Floating-point operations of one agent-step of the actor, with N agents per environment.
+  // Floating-point operations of one agent-step of the actor, with N agents per
+  // environment.
   double actor_flops_per_agent(int n) const;
   // Floating-point operations of the critic per agent-step.
   double critic_flops_per_agent() const;

@@ -13,28 +13,34 @@ namespace {
 constexpr int64_t kFormatVersion = 1;
 
 torch::Tensor string_tensor(const std::string& s) {
-  torch::Tensor t = torch::empty({static_cast<int64_t>(s.size())}, torch::kUInt8);
+  torch::Tensor t =
+      torch::empty({static_cast<int64_t>(s.size())}, torch::kUInt8);
   std::memcpy(t.data_ptr<uint8_t>(), s.data(), s.size());
   return t;
 }
 
 std::string tensor_string(const torch::Tensor& t) {
-  return std::string(reinterpret_cast<const char*>(t.data_ptr<uint8_t>()), t.numel());
+  return std::string(reinterpret_cast<const char*>(t.data_ptr<uint8_t>()),
+                     t.numel());
 }
 
-void open_archive(const std::string& path, torch::serialize::InputArchive* archive) {
-  if (!std::filesystem::exists(path)) throw InputError("checkpoint '" + path + "' does not exist");
+void open_archive(const std::string& path,
+                  torch::serialize::InputArchive* archive) {
+  if (!std::filesystem::exists(path))
+    throw InputError("checkpoint '" + path + "' does not exist");
   try {
     archive->load_from(path);
   } catch (const std::exception& e) {
-    throw InputError("checkpoint '" + path + "' is corrupt or not a tarmac checkpoint: " +
+    throw InputError("checkpoint '" + path +
+                     "' is corrupt or not a tarmac checkpoint: " +
                      std::string(e.what()).substr(0, 200));
   }
 }
 
 }  // namespace
 
-void save_checkpoint(const std::string& path, Policy& policy, torch::optim::Optimizer* optimizer,
+void save_checkpoint(const std::string& path, Policy& policy,
+                     torch::optim::Optimizer* optimizer,
                      const CheckpointMeta& meta) {
   torch::serialize::OutputArchive archive;
   torch::serialize::OutputArchive model;
@@ -59,7 +65,8 @@ CheckpointMeta read_checkpoint_meta(const std::string& path) {
   open_archive(path, &archive);
   CheckpointMeta meta;
   try {
-    // A fresh tensor per key: reading into a defined tensor tries to resize its storage.
+    // A fresh tensor per key: reading into a defined tensor tries to resize its
+    // storage.
     auto read = [&](const char* key) {
       torch::Tensor t;
       archive.read(key, t);
@@ -67,26 +74,30 @@ CheckpointMeta read_checkpoint_meta(const std::string& path) {
     };
     const int64_t version = read("format_version").item<int64_t>();
     if (version != kFormatVersion) {
-      throw InputError("checkpoint '" + path + "' has unsupported format version " +
+      throw InputError("checkpoint '" + path +
+                       "' has unsupported format version " +
                        std::to_string(version));
     }
     meta.update = read("update").item<int64_t>();
     meta.env_steps = read("env_steps").item<int64_t>();
     meta.config_yaml = tensor_string(read("config"));
   } catch (const c10::Error& e) {
-    throw InputError("checkpoint '" + path + "' is missing its metadata (not a tarmac checkpoint): " +
+    throw InputError("checkpoint '" + path +
+                     "' is missing its metadata (not a tarmac checkpoint): " +
                      std::string(e.what()).substr(0, 300));
   }
   return meta;
 }
 
-void load_checkpoint(const std::string& path, Policy& policy, torch::optim::Optimizer* optimizer) {
+void load_checkpoint(const std::string& path, Policy& policy,
+                     torch::optim::Optimizer* optimizer) {
   torch::serialize::InputArchive archive;
   open_archive(path, &archive);
   try {
     torch::serialize::InputArchive model;
     archive.read("model", model);
-    // torch's load replaces tensors whatever their shape, so check shapes ourselves.
+    // torch's load replaces tensors whatever their shape, so check shapes
+    // ourselves.
     std::vector<std::pair<std::string, std::vector<int64_t>>> expected;
     for (const auto& p : policy->named_parameters()) {
       expected.emplace_back(p.key(), p.value().sizes().vec());
@@ -95,8 +106,10 @@ void load_checkpoint(const std::string& path, Policy& policy, torch::optim::Opti
     size_t i = 0;
     for (const auto& p : policy->named_parameters()) {
       if (p.value().sizes().vec() != expected[i].second) {
-        throw InputError("checkpoint '" + path + "' does not match the model of its config: "
-                         "parameter '" + p.key() + "' has another shape");
+        throw InputError("checkpoint '" + path +
+                         "' does not match the model of its config: "
+                         "parameter '" +
+                         p.key() + "' has another shape");
       }
       ++i;
     }
@@ -106,7 +119,8 @@ void load_checkpoint(const std::string& path, Policy& policy, torch::optim::Opti
       optimizer->load(optim);
     }
   } catch (const c10::Error& e) {
-    throw InputError("checkpoint '" + path + "' does not match the model of its config: " +
+    throw InputError("checkpoint '" + path +
+                     "' does not match the model of its config: " +
                      std::string(e.what()).substr(0, 200));
   }
 }

@@ -1,14 +1,14 @@
-// Checkpoints: model parameters, optimizer state, the resolved config and the training position,
-// in one torch archive written atomically (temporary file, then rename), so an interrupted write
-// never replaces a good checkpoint. A checkpoint carries its config, so evaluation needs nothing
-// else.
+// Checkpoints: model parameters, optimizer state, the resolved config and the
+// training position, in one torch archive written atomically (temporary file,
+// then rename), so an interrupted write never replaces a good checkpoint. A
+// checkpoint carries its config, so evaluation needs nothing else.
 #ifndef TARMAC_TRAIN_CHECKPOINT_H_
 #define TARMAC_TRAIN_CHECKPOINT_H_
 
+#include <torch/torch.h>
+
 #include <cstdint>
 #include <string>
-
-#include <torch/torch.h>
 
 #include "tarmac/models/policy.h"
 #include "tarmac/train/config.h"
@@ -23,16 +23,19 @@ struct CheckpointMeta {
 };
 
 // Writes `policy`, `optimizer` (may be null) and `meta` to `path` atomically.
-void save_checkpoint(const std::string& path, Policy& policy, torch::optim::Optimizer* optimizer,
+void save_checkpoint(const std::string& path, Policy& policy,
+                     torch::optim::Optimizer* optimizer,
                      const CheckpointMeta& meta);
 
-// Reads only the metadata (config and position) of the checkpoint at `path`; throws InputError if
-// the file is missing or not a tarmac checkpoint.
+// Reads only the metadata (config and position) of the checkpoint at `path`;
+// throws InputError if the file is missing or not a tarmac checkpoint.
 CheckpointMeta read_checkpoint_meta(const std::string& path);
 
-// Loads parameters into `policy` (built from the checkpoint's config) and, if given, the
-// optimizer state; throws InputError naming the file when it is missing, corrupt or mismatched.
-void load_checkpoint(const std::string& path, Policy& policy, torch::optim::Optimizer* optimizer);
+// Loads parameters into `policy` (built from the checkpoint's config) and, if
+// given, the optimizer state; throws InputError naming the file when it is
+// missing, corrupt or mismatched.
+void load_checkpoint(const std::string& path, Policy& policy,
+                     torch::optim::Optimizer* optimizer);
 
 }  // namespace tarmac
 

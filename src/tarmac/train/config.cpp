@@ -1,9 +1,9 @@
 #include "tarmac/train/config.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <fstream>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 #include "tarmac/envs/registry.h"
 
@@ -15,44 +15,77 @@ constexpr double kMaxInt = 2147483647.0;
 std::vector<ParamDef> main_defs() {
   using T = ParamType;
   return {
-      {"seed", T::kInt, "1", "seed of model initialisation, episodes and action sampling", 0, kMaxInt},
-      {"model.comm", T::kString, "tarmac", "communication module", 0, 0,
+      {"seed", T::kInt, "1",
+       "seed of model initialisation, episodes and action sampling", 0,
+       kMaxInt},
+      {"model.comm",
+       T::kString,
+       "tarmac",
+       "communication module",
+       0,
+       0,
        {"none", "mean", "commnet", "tarmac"}},
       {"model.hidden", T::kInt, "128", "GRU hidden size", 1, 4096},
-      {"model.key_dim", T::kInt, "16", "TarMAC signature/query size d_k", 1, 1024},
-      {"model.value_dim", T::kInt, "32", "message value size d_v (mean, tarmac)", 1, 4096},
-      {"model.rounds", T::kInt, "1", "TarMAC communication rounds per step", 1, 16},
-      {"model.critic_hidden", T::kInt, "128", "centralized critic hidden size", 1, 4096},
-      {"train.num_envs", T::kInt, "16", "batch size B: parallel environments per update", 1, 65536},
-      {"train.updates", T::kInt, "2000", "number of updates (one batch of B episodes each)", 1, kMaxInt},
+      {"model.key_dim", T::kInt, "16", "TarMAC signature/query size d_k", 1,
+       1024},
+      {"model.value_dim", T::kInt, "32",
+       "message value size d_v (mean, tarmac)", 1, 4096},
+      {"model.rounds", T::kInt, "1", "TarMAC communication rounds per step", 1,
+       16},
+      {"model.critic_hidden", T::kInt, "128", "centralized critic hidden size",
+       1, 4096},
+      {"train.num_envs", T::kInt, "16",
+       "batch size B: parallel environments per update", 1, 65536},
+      {"train.updates", T::kInt, "2000",
+       "number of updates (one batch of B episodes each)", 1, kMaxInt},
       {"train.lr", T::kDouble, "0.0007", "RMSProp learning rate", 0, 10},
-      {"train.rmsprop_alpha", T::kDouble, "0.99", "RMSProp smoothing constant", 0, 1},
+      {"train.rmsprop_alpha", T::kDouble, "0.99", "RMSProp smoothing constant",
+       0, 1},
       {"train.rmsprop_eps", T::kDouble, "1e-05", "RMSProp epsilon", 0, 1},
       {"train.gamma", T::kDouble, "0.99", "discount factor", 0, 1},
-      {"train.entropy_coef", T::kDouble, "0.01", "entropy regularisation coefficient", 0, 100},
+      {"train.entropy_coef", T::kDouble, "0.01",
+       "entropy regularisation coefficient", 0, 100},
       {"train.entropy_coef_final", T::kDouble, "-1",
-       "entropy coefficient at the last update, reached linearly (-1: constant)", -1, 100},
-      {"train.value_coef", T::kDouble, "0.5", "weight of the critic loss", 0, 100},
+       "entropy coefficient at the last update, reached linearly (-1: "
+       "constant)",
+       -1, 100},
+      {"train.value_coef", T::kDouble, "0.5", "weight of the critic loss", 0,
+       100},
       {"train.critic_detach", T::kBool, "true",
-       "the critic reads the agents' hidden states without sending gradients into the policy"},
+       "the critic reads the agents' hidden states without sending gradients "
+       "into the policy"},
       {"train.normalize_advantages", T::kBool, "false",
-       "scale advantages to zero mean and unit variance over the alive agent-steps of a batch"},
-      {"train.max_grad_norm", T::kDouble, "0.5", "gradient-norm clipping threshold (0: none)", 0, 1e9},
-      {"train.bptt", T::kInt, "0", "truncated BPTT length in steps (0: whole episode)", 0, kMaxInt},
+       "scale advantages to zero mean and unit variance over the alive "
+       "agent-steps of a batch"},
+      {"train.max_grad_norm", T::kDouble, "0.5",
+       "gradient-norm clipping threshold (0: none)", 0, 1e9},
+      {"train.bptt", T::kInt, "0",
+       "truncated BPTT length in steps (0: whole episode)", 0, kMaxInt},
       {"train.shards", T::kInt, "2",
-       "fixed slices of the batch whose gradients are summed in order (part of the result)", 1, 4096},
-      {"train.threads", T::kInt, "2", "slices processed at once (results do not depend on it)", 1, 256},
-      {"train.log_interval", T::kInt, "50", "updates between metric rows", 1, kMaxInt},
-      {"train.checkpoint_interval", T::kInt, "200", "updates between checkpoints", 1, kMaxInt},
-      {"eval.episodes", T::kInt, "1000", "episodes of the final evaluation after training (0: skip)", 0, kMaxInt},
-      {"eval.seed", T::kInt, "1000003", "seed of the final evaluation episodes", 0, kMaxInt},
-      {"eval.num_envs", T::kInt, "100", "parallel environments during evaluation", 1, 65536},
-      {"eval.greedy", T::kBool, "false", "evaluate with the most likely action instead of sampling"},
+       "fixed slices of the batch whose gradients are summed in order (part of "
+       "the result)",
+       1, 4096},
+      {"train.threads", T::kInt, "2",
+       "slices processed at once (results do not depend on it)", 1, 256},
+      {"train.log_interval", T::kInt, "50", "updates between metric rows", 1,
+       kMaxInt},
+      {"train.checkpoint_interval", T::kInt, "200",
+       "updates between checkpoints", 1, kMaxInt},
+      {"eval.episodes", T::kInt, "1000",
+       "episodes of the final evaluation after training (0: skip)", 0, kMaxInt},
+      {"eval.seed", T::kInt, "1000003", "seed of the final evaluation episodes",
+       0, kMaxInt},
+      {"eval.num_envs", T::kInt, "100",
+       "parallel environments during evaluation", 1, 65536},
+      {"eval.greedy", T::kBool, "false",
+       "evaluate with the most likely action instead of sampling"},
   };
 }
 
-std::string scalar_text(const YAML::Node& node, const std::string& key, const std::string& origin) {
-  if (!node.IsScalar()) throw InputError(origin + ": key '" + key + "' must be a scalar value");
+std::string scalar_text(const YAML::Node& node, const std::string& key,
+                        const std::string& origin) {
+  if (!node.IsScalar())
+    throw InputError(origin + ": key '" + key + "' must be a scalar value");
   return node.Scalar();
 }
 
@@ -80,14 +113,16 @@ void Config::set(const std::string& key, const std::string& value) {
 }
 
 void Config::apply_overrides(const std::vector<std::string>& overrides) {
-  // env.name first, so that other env.* overrides are checked against the right table.
+  // env.name first, so that other env.* overrides are checked against the right
+  // table.
   for (const auto& o : overrides) {
     if (o.rfind("env.name=", 0) == 0) set("env.name", o.substr(9));
   }
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0) {
-      throw InputError("bad override '" + o + "': expected key=value, e.g. train.lr=0.001");
+      throw InputError("bad override '" + o +
+                       "': expected key=value, e.g. train.lr=0.001");
     }
     if (o.rfind("env.name=", 0) == 0) continue;
     set(o.substr(0, eq), o.substr(eq + 1));
@@ -111,7 +146,8 @@ Config Config::from_yaml(const std::string& text, const std::string& origin,
   // The environment's name decides which env keys exist, so read it first.
   if (root["env"] && root["env"].IsMap() && root["env"]["name"]) {
     try {
-      config.set("env.name", scalar_text(root["env"]["name"], "env.name", origin));
+      config.set("env.name",
+                 scalar_text(root["env"]["name"], "env.name", origin));
     } catch (const InputError& e) {
       throw InputError(origin + ": " + e.what());
     }
@@ -140,7 +176,8 @@ Config Config::from_yaml(const std::string& text, const std::string& origin,
   return config;
 }
 
-Config Config::load(const std::string& path, const std::vector<std::string>& overrides) {
+Config Config::load(const std::string& path,
+                    const std::vector<std::string>& overrides) {
   std::ifstream in(path);
   if (!in) throw InputError("cannot read config file '" + path + "'");
   std::stringstream ss;
@@ -154,7 +191,8 @@ std::string Config::to_yaml() const {
   out << YAML::Key << "seed" << YAML::Value << main_.raw("seed");
   out << YAML::Key << "env" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << env_name_;
-  for (const auto& d : env_.defs()) out << YAML::Key << d.name << YAML::Value << env_.raw(d.name);
+  for (const auto& d : env_.defs())
+    out << YAML::Key << d.name << YAML::Value << env_.raw(d.name);
   out << YAML::EndMap;
   std::string open_section;
   for (const auto& d : main_.defs()) {
@@ -166,7 +204,8 @@ std::string Config::to_yaml() const {
       out << YAML::Key << section << YAML::Value << YAML::BeginMap;
       open_section = section;
     }
-    out << YAML::Key << d.name.substr(dot + 1) << YAML::Value << main_.raw(d.name);
+    out << YAML::Key << d.name.substr(dot + 1) << YAML::Value
+        << main_.raw(d.name);
   }
   if (!open_section.empty()) out << YAML::EndMap;
   out << YAML::EndMap;

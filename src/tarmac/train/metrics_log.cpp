@@ -10,7 +10,8 @@
 namespace tarmac {
 namespace {
 
-// Keeps the lines of `path` accepted by `keep` (header lines always kept by the caller's rule).
+// Keeps the lines of `path` accepted by `keep` (header lines always kept by the
+// caller's rule).
 template <typename Keep>
 void filter_lines(const std::string& path, Keep keep) {
   std::ifstream in(path);
@@ -38,27 +39,31 @@ std::string format_number(double v) {
   return buf;
 }
 
-MetricsLog::MetricsLog(const std::string& dir, std::vector<std::string> columns, bool resume,
-                       int64_t resume_update)
+MetricsLog::MetricsLog(const std::string& dir, std::vector<std::string> columns,
+                       bool resume, int64_t resume_update)
     : columns_(std::move(columns)) {
   const std::string csv_path = dir + "/metrics.csv";
   const std::string jsonl_path = dir + "/metrics.jsonl";
   std::string header;
-  for (size_t i = 0; i < columns_.size(); ++i) header += (i ? "," : "") + columns_[i];
+  for (size_t i = 0; i < columns_.size(); ++i)
+    header += (i ? "," : "") + columns_[i];
   if (resume) {
     filter_lines(csv_path, [&](const std::string& l) {
       if (l == header) return true;
-      return !l.empty() && std::strtoll(l.c_str(), nullptr, 10) <= resume_update;
+      return !l.empty() &&
+             std::strtoll(l.c_str(), nullptr, 10) <= resume_update;
     });
     filter_lines(jsonl_path, [&](const std::string& l) {
       const auto pos = l.find("\"update\":");
-      return pos != std::string::npos && std::strtoll(l.c_str() + pos + 9, nullptr, 10) <= resume_update;
+      return pos != std::string::npos &&
+             std::strtoll(l.c_str() + pos + 9, nullptr, 10) <= resume_update;
     });
     std::ifstream check(csv_path);
     std::string first;
     std::getline(check, first);
     if (first != header) {
-      throw InputError("cannot resume: " + csv_path + " is missing or has other columns");
+      throw InputError("cannot resume: " + csv_path +
+                       " is missing or has other columns");
     }
     csv_.open(csv_path, std::ios::app);
     jsonl_.open(jsonl_path, std::ios::app);
@@ -68,7 +73,8 @@ MetricsLog::MetricsLog(const std::string& dir, std::vector<std::string> columns,
     csv_ << header << "\n";
     csv_.flush();
   }
-  if (!csv_ || !jsonl_) throw InputError("cannot write metrics in '" + dir + "'");
+  if (!csv_ || !jsonl_)
+    throw InputError("cannot write metrics in '" + dir + "'");
 }
 
 void MetricsLog::write(const std::vector<double>& values) {
@@ -77,7 +83,8 @@ void MetricsLog::write(const std::vector<double>& values) {
   for (size_t i = 0; i < columns_.size(); ++i) {
     const std::string v = format_number(values[i]);
     csv << (i ? "," : "") << v;
-    json << (i ? "," : "") << "\"" << columns_[i] << "\":" << (v == "nan" ? "null" : v);
+    json << (i ? "," : "") << "\"" << columns_[i]
+         << "\":" << (v == "nan" ? "null" : v);
   }
   json << "}";
   csv_ << csv.str() << "\n";

@@ -7,7 +7,8 @@ namespace tarmac {
 namespace {
 
 torch::Tensor copy_float(const float* data, std::vector<int64_t> shape) {
-  return torch::from_blob(const_cast<float*>(data), shape, torch::kFloat32).clone();
+  return torch::from_blob(const_cast<float*>(data), shape, torch::kFloat32)
+      .clone();
 }
 
 }  // namespace
@@ -24,8 +25,10 @@ ObsBatch observation_tensors(const BatchedEnv& env) {
   return obs;
 }
 
-Rollout collect_rollout(Policy& policy, BatchedEnv& env, std::vector<Rng>& action_rngs,
-                        bool greedy, bool with_grad, int bptt, const StepObserver& observer) {
+Rollout collect_rollout(Policy& policy, BatchedEnv& env,
+                        std::vector<Rng>& action_rngs, bool greedy,
+                        bool with_grad, int bptt,
+                        const StepObserver& observer) {
   const EnvSpec& s = env.spec();
   const int e_count = s.num_envs, n = s.max_agents, a_count = s.num_actions;
   const size_t agents = static_cast<size_t>(e_count) * n;
@@ -43,15 +46,18 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env, std::vector<Rng>& actio
       alive[k] = env.alive()[k] && !env.done()[k / n] ? 1.f : 0.f;
       fresh[k] = env.spawned()[k] ? 0.f : 1.f;
     }
-    torch::Tensor alive_t = torch::from_blob(alive.data(), {e_count, n}, torch::kFloat32).clone();
+    torch::Tensor alive_t =
+        torch::from_blob(alive.data(), {e_count, n}, torch::kFloat32).clone();
     if (bptt > 0 && t > 0 && t % bptt == 0) {
       state.h = state.h.detach();
       state.message = state.message.detach();
     }
-    // A new agent in a reused slot must not inherit its predecessor's memory or messages.
+    // A new agent in a reused slot must not inherit its predecessor's memory or
+    // messages.
     if (std::find(fresh.begin(), fresh.end(), 0.f) != fresh.end()) {
       torch::Tensor keep =
-          torch::from_blob(fresh.data(), {e_count, n, 1}, torch::kFloat32).clone();
+          torch::from_blob(fresh.data(), {e_count, n, 1}, torch::kFloat32)
+              .clone();
       state.h = state.h * keep;
       state.message = state.message * keep;
     }
@@ -67,14 +73,18 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env, std::vector<Rng>& actio
         if (alive[k] > 0) {
           const float* row = p + k * a_count;
           if (greedy) {
-            a = static_cast<int32_t>(std::max_element(row, row + a_count) - row);
+            a = static_cast<int32_t>(std::max_element(row, row + a_count) -
+                                     row);
           } else {
             const double u = action_rngs[e].uniform();
             double acc = 0;
             a = a_count - 1;
             for (int j = 0; j < a_count; ++j) {
               acc += row[j];
-              if (u < acc) { a = j; break; }
+              if (u < acc) {
+                a = j;
+                break;
+              }
             }
           }
         }
@@ -82,7 +92,8 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env, std::vector<Rng>& actio
       }
     }
     torch::Tensor a_t =
-        torch::from_blob(actions.data(), {e_count, n}, torch::kInt32).to(torch::kInt64);
+        torch::from_blob(actions.data(), {e_count, n}, torch::kInt32)
+            .to(torch::kInt64);
     r.log_prob.push_back(log_p.gather(2, a_t.unsqueeze(2)).squeeze(2));
     r.entropy.push_back(-(p_t * log_p).sum(2));
     r.hidden.push_back(out.next.h);
@@ -93,7 +104,8 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env, std::vector<Rng>& actio
       const float rew = env.reward()[k];
       r.episode_reward[k / n] += rew;
       r.reward.push_back(alive[k] > 0 ? rew : 0.f);
-      r.continues.push_back(alive[k] > 0 && env.alive()[k] && !env.spawned()[k] ? 1.f : 0.f);
+      r.continues.push_back(
+          alive[k] > 0 && env.alive()[k] && !env.spawned()[k] ? 1.f : 0.f);
     }
     if (observer) observer(t, out, actions, env);
     state = out.next;

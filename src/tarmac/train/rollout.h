@@ -1,12 +1,13 @@
-// Runs a policy in a batched environment for one episode per environment slot, collecting what
-// training and evaluation need. Shared by the trainer, the evaluator and the replay recorder.
+// Runs a policy in a batched environment for one episode per environment slot,
+// collecting what training and evaluation need. Shared by the trainer, the
+// evaluator and the replay recorder.
 #ifndef TARMAC_TRAIN_ROLLOUT_H_
 #define TARMAC_TRAIN_ROLLOUT_H_
 
+#include <torch/torch.h>
+
 #include <functional>
 #include <vector>
-
-#include <torch/torch.h>
 
 #include "tarmac/envs/env.h"
 #include "tarmac/models/policy.h"
@@ -14,21 +15,25 @@
 
 namespace tarmac {
 
-// Everything recorded over the steps of one batch of episodes (T = steps actually run).
+// Everything recorded over the steps of one batch of episodes (T = steps
+// actually run).
 struct Rollout {
-  int steps = 0;                      // T
-  std::vector<torch::Tensor> log_prob;  // T x [E, N]: log pi(a_t | h_t) (with graph if training)
-  std::vector<torch::Tensor> entropy;   // T x [E, N]
-  std::vector<torch::Tensor> hidden;    // T x [E, N, H]
-  std::vector<int64_t> actions;       // [T][E][N]
-  std::vector<float> alive;           // [T][E][N]: agent acted at t
-  std::vector<float> reward;          // [T][E][N]: reward of the step, for agents that acted
-  std::vector<float> continues;       // [T][E][N]: same agent still acting at t + 1
-  std::vector<float> episode_reward;  // [E]: sum of all agents' rewards over the episode
+  int steps = 0;  // T
+  std::vector<torch::Tensor>
+      log_prob;  // T x [E, N]: log pi(a_t | h_t) (with graph if training)
+  std::vector<torch::Tensor> entropy;  // T x [E, N]
+  std::vector<torch::Tensor> hidden;   // T x [E, N, H]
+  std::vector<int64_t> actions;        // [T][E][N]
+  std::vector<float> alive;            // [T][E][N]: agent acted at t
+  std::vector<float>
+      reward;  // [T][E][N]: reward of the step, for agents that acted
+  std::vector<float> continues;  // [T][E][N]: same agent still acting at t + 1
+  std::vector<float>
+      episode_reward;  // [E]: sum of all agents' rewards over the episode
 };
 
-// Called after each step with the step index, the policy output, the sampled actions ([E][N]) and
-// the environment after the step; used to record replays.
+// Called after each step with the step index, the policy output, the sampled
+// actions ([E][N]) and the environment after the step; used to record replays.
 using StepObserver = std::function<void(int t, const PolicyStep& out,
                                         const std::vector<int32_t>& actions,
                                         const BatchedEnv& env)>;
@@ -36,12 +41,15 @@ using StepObserver = std::function<void(int t, const PolicyStep& out,
 // Copies the environment's current observation buffers into tensors.
 ObsBatch observation_tensors(const BatchedEnv& env);
 
-// Runs every environment of `env` (already reset) until all are done or max_steps is reached.
-// Actions are sampled from the policy with `action_rngs[e]` for environment e (or taken greedily),
-// in agent order, so results do not depend on how the batch is split. With `with_grad` the
-// autograd graph is kept for a backward pass; `bptt` > 0 cuts it every `bptt` steps.
-Rollout collect_rollout(Policy& policy, BatchedEnv& env, std::vector<Rng>& action_rngs,
-                        bool greedy, bool with_grad, int bptt = 0,
+// Runs every environment of `env` (already reset) until all are done or
+// max_steps is reached. Actions are sampled from the policy with
+// `action_rngs[e]` for environment e (or taken greedily), in agent order, so
+// results do not depend on how the batch is split. With `with_grad` the
+// autograd graph is kept for a backward pass; `bptt` > 0 cuts it every `bptt`
+// steps.
+Rollout collect_rollout(Policy& policy, BatchedEnv& env,
+                        std::vector<Rng>& action_rngs, bool greedy,
+                        bool with_grad, int bptt = 0,
                         const StepObserver& observer = nullptr);
 
 }  // namespace tarmac

@@ -9,17 +9,27 @@ namespace {
 
 std::string type_name(ParamType t) {
   switch (t) {
-    case ParamType::kInt: return "integer";
-    case ParamType::kDouble: return "number";
-    case ParamType::kBool: return "boolean";
-    case ParamType::kString: return "string";
+    case ParamType::kInt:
+      return "integer";
+    case ParamType::kDouble:
+      return "number";
+    case ParamType::kBool:
+      return "boolean";
+    case ParamType::kString:
+      return "string";
   }
   return "?";
 }
 
 bool parse_bool(const std::string& s, bool* out) {
-  if (s == "true" || s == "1" || s == "yes" || s == "on") { *out = true; return true; }
-  if (s == "false" || s == "0" || s == "no" || s == "off") { *out = false; return true; }
+  if (s == "true" || s == "1" || s == "yes" || s == "on") {
+    *out = true;
+    return true;
+  }
+  if (s == "false" || s == "0" || s == "no" || s == "off") {
+    *out = false;
+    return true;
+  }
   return false;
 }
 
@@ -44,7 +54,9 @@ Params::Params(std::vector<ParamDef> defs, std::string scope)
   for (const auto& d : defs_) values_[d.name] = d.default_value;
 }
 
-bool Params::has(const std::string& key) const { return values_.count(key) > 0; }
+bool Params::has(const std::string& key) const {
+  return values_.count(key) > 0;
+}
 
 const ParamDef& Params::def(const std::string& key) const {
   for (const auto& d : defs_) {
@@ -52,19 +64,22 @@ const ParamDef& Params::def(const std::string& key) const {
   }
   std::ostringstream known;
   for (const auto& d : defs_) known << " " << d.name;
-  throw InputError("unknown " + scope_ + " key '" + key + "' (known:" + known.str() + ")");
+  throw InputError("unknown " + scope_ + " key '" + key +
+                   "' (known:" + known.str() + ")");
 }
 
 void Params::set(const std::string& key, const std::string& value) {
   const ParamDef& d = def(key);
   auto fail = [&](const std::string& why) {
-    throw InputError("bad value '" + value + "' for " + scope_ + " key '" + key + "': " + why);
+    throw InputError("bad value '" + value + "' for " + scope_ + " key '" +
+                     key + "': " + why);
   };
   switch (d.type) {
     case ParamType::kInt:
     case ParamType::kDouble: {
       double v;
-      if (!parse_number(value, d.type == ParamType::kInt, &v)) fail("expected " + type_name(d.type));
+      if (!parse_number(value, d.type == ParamType::kInt, &v))
+        fail("expected " + type_name(d.type));
       if (!(v >= d.min && v <= d.max)) {  // also rejects NaN
         std::ostringstream os;
         os << "must be in [" << d.min << ", " << d.max << "]";
@@ -111,13 +126,15 @@ bool Params::get_bool(const std::string& key) const {
   return b;
 }
 
-const std::string& Params::get_string(const std::string& key) const { return raw(key); }
+const std::string& Params::get_string(const std::string& key) const {
+  return raw(key);
+}
 
 std::string Params::describe() const {
   std::ostringstream os;
   for (const auto& d : defs_) {
-    os << "  " << d.name << " (" << type_name(d.type) << ", default " << d.default_value
-       << "): " << d.help << "\n";
+    os << "  " << d.name << " (" << type_name(d.type) << ", default "
+       << d.default_value << "): " << d.help << "\n";
   }
   return os.str();
 }

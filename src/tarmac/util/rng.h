@@ -1,6 +1,7 @@
-// Small, fast, portable random number generator with a serializable state. Every random draw in
-// tarmac (environments, action sampling) goes through it, so results depend only on seeds, never
-// on the standard library's implementation or on thread scheduling.
+// Small, fast, portable random number generator with a serializable state.
+// Every random draw in tarmac (environments, action sampling) goes through it,
+// so results depend only on seeds, never on the standard library's
+// implementation or on thread scheduling.
 #ifndef TARMAC_UTIL_RNG_H_
 #define TARMAC_UTIL_RNG_H_
 
@@ -9,7 +10,8 @@
 
 namespace tarmac {
 
-// Mixes a 64-bit value (SplitMix64 finalizer); used to derive independent seeds.
+// Mixes a 64-bit value (SplitMix64 finalizer); used to derive independent
+// seeds.
 inline uint64_t mix64(uint64_t x) {
   x += 0x9E3779B97F4A7C15ULL;
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
@@ -52,9 +54,11 @@ class Rng {
   // Uniform double in [0, 1) with 53 random bits.
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
-  // Uniform integer in [0, n) for n >= 1 (Lemire's multiply-shift, negligible bias for small n).
+  // Uniform integer in [0, n) for n >= 1 (Lemire's multiply-shift, negligible
+  // bias for small n).
   uint32_t below(uint32_t n) {
-    return static_cast<uint32_t>(((next() >> 32) * static_cast<uint64_t>(n)) >> 32);
+    return static_cast<uint32_t>(((next() >> 32) * static_cast<uint64_t>(n)) >>
+                                 32);
   }
 
   // The full state, for checkpoints.

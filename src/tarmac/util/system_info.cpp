@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 #include <malloc.h>
+#include <torch/torch.h>
 
 #include <chrono>
 #include <climits>
@@ -9,12 +10,28 @@
 #include <fstream>
 #include <sstream>
 
-#include <torch/torch.h>
-
 namespace tarmac {
 
+BlasInfo classify_blas_path(const std::string& p) {
+  BlasInfo info;
+  info.library_path = p;
+  if (p.find("openblas") != std::string::npos) {
+    info.vendor = "OpenBLAS";
+  } else if (p.find("mkl") != std::string::npos) {
+    info.vendor = "MKL";
+  } else if (p.find("/blas/") != std::string::npos ||
+             p.find("libblas.so") != std::string::npos) {
+    info.vendor = "reference";
+    info.is_reference = true;
+  } else {
+    info.vendor = p.empty() ? "none found" : "unknown";
+  }
+  return info;
+}
+
 BlasInfo detect_blas() {
-  // A product large enough that LibTorch dispatches to BLAS gemm (and loads the library).
+  // A product large enough that LibTorch dispatches to BLAS gemm (and loads the
+  // library).
   torch::Tensor a = torch::ones({64, 64});
   torch::Tensor b = torch::mm(a, a);
   (void)b;
@@ -33,19 +50,11 @@ BlasInfo detect_blas() {
     info.library_path = realpath(path.c_str(), resolved) ? resolved : path;
     break;
   }
-  const std::string& p = info.library_path;
-  if (p.find("openblas") != std::string::npos) {
-    info.vendor = "OpenBLAS";
-  } else if (p.find("mkl") != std::string::npos) {
-    info.vendor = "MKL";
-  } else if (p.find("/blas/") != std::string::npos || p.find("libblas.so") != std::string::npos) {
-    info.vendor = "reference";
-    info.is_reference = true;
-  } else {
-    info.vendor = p.empty() ? "none found" : "unknown";
-  }
+  const std::string path = info.library_path;
+  info = classify_blas_path(path);
   using ConfigFn = char* (*)();
-  if (auto fn = reinterpret_cast<ConfigFn>(dlsym(RTLD_DEFAULT, "openblas_get_config"))) {
+  if (auto fn = reinterpret_cast<ConfigFn>(
+          dlsym(RTLD_DEFAULT, "openblas_get_config"))) {
     info.config = fn();
     info.vendor = "OpenBLAS";
     info.is_reference = false;
@@ -62,7 +71,8 @@ void tune_allocator() {
 void set_compute_threads(int threads) {
   at::set_num_threads(threads);
   using SetFn = void (*)(int);
-  if (auto fn = reinterpret_cast<SetFn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) {
+  if (auto fn = reinterpret_cast<SetFn>(
+          dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) {
     fn(threads);
   }
 }
@@ -79,7 +89,9 @@ double measure_gemm_gflops(int m, int k, int n, double seconds) {
   while (elapsed < seconds) {
     for (int i = 0; i < 10; ++i) torch::mm_out(c, a, b);
     reps += 10;
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+            .count();
   }
   return 2.0 * m * k * n * reps / elapsed / 1e9;
 }
