@@ -6,5 +6,5 @@ cd "$(dirname "$0")/.."
 out="${1:-runs/quickstart_tj_easy_tarmac}"
 scripts/setup.sh
 ./build/tarmac info
-./build/tarmac train --config configs/tj/easy_tarmac1.yaml --out "$out"
+./build/tarmac train --config configs/tj/easy_tarmac1.yaml --out "$out" --force
 ./build/tarmac eval --checkpoint "$out/checkpoint.pt" --episodes 1000 --seed 2024

@@ -197,3 +197,34 @@ TEST(Cli, NoSubcommandFails) {
 }
 
 }  // namespace
+
+namespace tarmac {
+namespace {
+
+using tarmac::testing_util::CommandResult;
+using tarmac::testing_util::ReadFile;
+using tarmac::testing_util::RunCli;
+using tarmac::testing_util::ScratchDir;
+
+// A second `train` into a run directory must not destroy the first run by
+// accident.
+TEST(Cli, TrainRefusesToReplaceARunWithoutForce) {
+  ScratchDir scratch;
+  const std::string dir = scratch.Sub("run");
+  const std::string args =
+      "train --config configs/test/tiny.yaml --quiet --out '" + dir + "'";
+  ASSERT_EQ(RunCli(args, scratch).exit_code, 0);
+  const std::string before = ReadFile(dir + "/metrics.csv");
+  const CommandResult again = RunCli(args + " seed=99", scratch);
+  EXPECT_NE(again.exit_code, 0);
+  EXPECT_NE(again.err.find("already holds a run"), std::string::npos)
+      << again.err;
+  EXPECT_EQ(ReadFile(dir + "/metrics.csv"), before);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/checkpoint.pt"));
+  const CommandResult forced = RunCli(args + " seed=99 --force", scratch);
+  EXPECT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_NE(ReadFile(dir + "/metrics.csv"), before);
+}
+
+}  // namespace
+}  // namespace tarmac

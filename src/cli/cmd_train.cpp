@@ -1,6 +1,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ void add_train_command(CLI::App& app) {
   auto overrides = std::make_shared<std::vector<std::string>>();
   auto resume = std::make_shared<bool>(false);
   auto quiet = std::make_shared<bool>(false);
+  auto force = std::make_shared<bool>(false);
   cmd->add_option("--config", *config_path, "YAML config file");
   cmd->add_option("--out", *out, "run directory")->required();
   cmd->add_option("overrides", *overrides,
@@ -32,6 +34,7 @@ void add_train_command(CLI::App& app) {
   cmd->add_flag("--resume", *resume,
                 "continue the run in --out from its last checkpoint");
   cmd->add_flag("--quiet", *quiet, "no progress output");
+  cmd->add_flag("--force", *force, "replace a previous run in --out");
   cmd->callback([=] {
     Config config;
     if (*resume) {
@@ -45,6 +48,15 @@ void add_train_command(CLI::App& app) {
       config = config_path->empty()
                    ? Config::from_yaml("", "defaults", *overrides)
                    : Config::load(*config_path, *overrides);
+    }
+    if (!*resume && !*force) {
+      for (const char* file : {"checkpoint.pt", "metrics.csv"}) {
+        if (std::filesystem::exists(*out + "/" + file)) {
+          throw InputError(
+              "'" + *out + "' already holds a run (" + file +
+              "); continue it with --resume or replace it with --force");
+        }
+      }
     }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
