@@ -228,3 +228,51 @@ TEST(Cli, TrainRefusesToReplaceARunWithoutForce) {
 
 }  // namespace
 }  // namespace tarmac
+
+namespace tarmac {
+namespace {
+
+// A sweep runs every config x seed, skips finished runs and resumes the others.
+TEST(Cli, SweepRunsSkipsAndResumes) {
+  testing_util::ScratchDir scratch;
+  const std::string out = scratch.Sub("sweep");
+  const std::string spec = scratch.Sub("spec.yaml");
+  testing_util::WriteFile(
+      spec, "out: " + out +
+                "\njobs: 2\nseeds: [1, 2]\nruns:\n"
+                "  - name: tiny\n    config: configs/test/tiny.yaml\n"
+                "    overrides: [eval.episodes=4]\n");
+  const testing_util::CommandResult first =
+      testing_util::RunCli("sweep --spec '" + spec + "'", scratch);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  for (const char* seed : {"seed_1", "seed_2"}) {
+    EXPECT_TRUE(
+        std::filesystem::exists(out + "/tiny/" + seed + "/final_eval.json"))
+        << seed;
+  }
+  EXPECT_NE(
+      testing_util::ReadFile(out + "/tiny/seed_2/config.yaml").find("seed: 2"),
+      std::string::npos);
+  std::filesystem::remove(out + "/tiny/seed_1/final_eval.json");
+  const testing_util::CommandResult second =
+      testing_util::RunCli("sweep --spec '" + spec + "'", scratch);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_NE(second.err.find("seed_1: resuming"), std::string::npos)
+      << second.err;
+  EXPECT_NE(second.err.find("seed_2: finished, skipped"), std::string::npos)
+      << second.err;
+  EXPECT_TRUE(std::filesystem::exists(out + "/tiny/seed_1/final_eval.json"));
+}
+
+TEST(Cli, SweepRejectsUnknownSpecKey) {
+  testing_util::ScratchDir scratch;
+  const std::string spec = scratch.Sub("spec.yaml");
+  testing_util::WriteFile(spec, "out: x\nseeds: [1]\nruns: []\nparallel: 3\n");
+  const testing_util::CommandResult r =
+      testing_util::RunCli("sweep --spec '" + spec + "'", scratch);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("parallel"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace tarmac

@@ -17,6 +17,9 @@ void add_eval_command(CLI::App& app);
 // `tarmac bench [--json] [--quick]`.
 void add_bench_command(CLI::App& app);
 
+// `tarmac sweep --spec FILE`.
+void add_sweep_command(CLI::App& app);
+
 }  // namespace tarmac::cli
 
 #endif  // TARMAC_CLI_COMMANDS_H_

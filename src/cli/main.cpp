@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   tarmac::cli::add_train_command(app);
   tarmac::cli::add_eval_command(app);
   tarmac::cli::add_bench_command(app);
+  tarmac::cli::add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,163 @@
+// `tarmac sweep --spec FILE`: runs a grid of configs x seeds as child `tarmac
+// train` processes, up to `jobs` at a time, each in its own run directory.
+// Finished runs (final_eval.json present) are skipped, interrupted ones resumed
+// from their checkpoint; Ctrl-C is passed on to the children, which stop after
+// their current update without damaging their last checkpoint.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "tarmac/util/params.h"
+
+namespace tarmac::cli {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+void on_sweep_signal(int) { g_interrupted.store(true); }
+
+struct SweepRun {
+  std::string dir;
+  std::vector<std::string> args;  // arguments after `tarmac`
+};
+
+std::vector<SweepRun> read_spec(const std::string& path, int* jobs) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError("cannot read sweep spec '" + path + "': " + e.what());
+  }
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (key != "out" && key != "seeds" && key != "runs" && key != "jobs") {
+      throw InputError(path + ": unknown sweep key '" + key +
+                       "' (known: out seeds runs jobs)");
+    }
+  }
+  if (!root["out"] || !root["runs"] || !root["seeds"]) {
+    throw InputError(path + ": a sweep spec needs 'out', 'seeds' and 'runs'");
+  }
+  *jobs = root["jobs"] ? root["jobs"].as<int>() : 2;
+  if (*jobs < 1) throw InputError(path + ": 'jobs' must be >= 1");
+  const std::string out = root["out"].as<std::string>();
+  std::vector<SweepRun> runs;
+  for (const auto& run : root["runs"]) {
+    if (!run["name"] || !run["config"]) {
+      throw InputError(path +
+                       ": every entry of 'runs' needs 'name' and 'config'");
+    }
+    const std::string name = run["name"].as<std::string>();
+    std::vector<std::string> overrides;
+    if (run["overrides"]) {
+      for (const auto& o : run["overrides"])
+        overrides.push_back(o.as<std::string>());
+    }
+    for (const auto& s : root["seeds"]) {
+      SweepRun r;
+      r.dir = out + "/" + name + "/seed_" + s.as<std::string>();
+      r.args = {"train", "--config", run["config"].as<std::string>(), "--out",
+                r.dir,   "--quiet",  "seed=" + s.as<std::string>()};
+      r.args.insert(r.args.end(), overrides.begin(), overrides.end());
+      runs.push_back(r);
+    }
+  }
+  return runs;
+}
+
+pid_t start_child(const std::string& exe,
+                  const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(exe.c_str()));
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execv(exe.c_str(), argv.data());
+    std::perror("execv");
+    _exit(127);
+  }
+  return pid;
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "sweep", "Run configs x seeds, resumably, one run per job slot");
+  auto spec = std::make_shared<std::string>();
+  cmd->add_option(
+         "--spec", *spec,
+         "sweep spec (YAML: out, seeds, runs[name, config, overrides], jobs)")
+      ->required();
+  cmd->callback([=] {
+    int jobs = 2;
+    std::vector<SweepRun> runs = read_spec(*spec, &jobs);
+    const std::string exe =
+        std::filesystem::read_symlink("/proc/self/exe").string();
+    // No SA_RESTART: waitpid must return on a signal so that it can be passed
+    // on to the children.
+    struct sigaction action {};
+    action.sa_handler = on_sweep_signal;
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+    std::map<pid_t, size_t> running;
+    size_t next = 0, done = 0, skipped = 0, failed = 0;
+    while (next < runs.size() || !running.empty()) {
+      while (!g_interrupted && next < runs.size() &&
+             static_cast<int>(running.size()) < jobs) {
+        SweepRun& r = runs[next++];
+        if (std::filesystem::exists(r.dir + "/final_eval.json")) {
+          ++skipped;
+          std::fprintf(stderr, "[sweep] %s: finished, skipped\n",
+                       r.dir.c_str());
+          continue;
+        }
+        std::vector<std::string> args = r.args;
+        if (std::filesystem::exists(r.dir + "/checkpoint.pt")) {
+          args = {"train", "--out", r.dir, "--resume", "--quiet"};
+          std::fprintf(stderr, "[sweep] %s: resuming\n", r.dir.c_str());
+        } else {
+          args.push_back(
+              "--force");  // a run without checkpoint has nothing worth keeping
+          std::fprintf(stderr, "[sweep] %s: starting\n", r.dir.c_str());
+        }
+        running[start_child(exe, args)] = next - 1;
+      }
+      if (running.empty()) break;
+      int status = 0;
+      const pid_t pid = waitpid(-1, &status, 0);
+      if (pid < 0) {
+        if (errno == EINTR) {
+          for (const auto& kv : running) kill(kv.first, SIGINT);
+          continue;
+        }
+        break;
+      }
+      const size_t index = running[pid];
+      running.erase(pid);
+      const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+      ok ? ++done : ++failed;
+      std::fprintf(
+          stderr, "[sweep] %s: %s\n", runs[index].dir.c_str(),
+          ok ? "done" : "stopped or failed (run the sweep again to resume)");
+    }
+    std::fprintf(stderr,
+                 "[sweep] %zu done, %zu skipped, %zu stopped or failed, %zu "
+                 "not started\n",
+                 done, skipped, failed, runs.size() - next);
+    if (failed > 0 || g_interrupted)
+      throw std::runtime_error("sweep incomplete");
+  });
+}
+
+}  // namespace tarmac::cli
