@@ -67,6 +67,9 @@ std::vector<SweepRun> read_spec(const std::string& path, int* jobs) {
       r.dir = out + "/" + name + "/seed_" + s.as<std::string>();
       r.args = {"train", "--config", run["config"].as<std::string>(), "--out",
                 r.dir,   "--quiet",  "seed=" + s.as<std::string>()};
+      // Parallel runs already fill the cores; results do not depend on the
+      // thread count.
+      if (*jobs > 1) r.args.push_back("train.threads=1");
       r.args.insert(r.args.end(), overrides.begin(), overrides.end());
       runs.push_back(r);
     }
