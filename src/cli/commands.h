@@ -20,6 +20,9 @@ void add_bench_command(CLI::App& app);
 // `tarmac sweep --spec FILE`.
 void add_sweep_command(CLI::App& app);
 
+// `tarmac report RUN_DIRS... --out DIR`: aggregate runs over seeds.
+void add_report_command(CLI::App& app);
+
 }  // namespace tarmac::cli
 
 #endif  // TARMAC_CLI_COMMANDS_H_

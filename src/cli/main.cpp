@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   tarmac::cli::add_eval_command(app);
   tarmac::cli::add_bench_command(app);
   tarmac::cli::add_sweep_command(app);
+  tarmac::cli::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

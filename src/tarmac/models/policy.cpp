@@ -24,18 +24,43 @@ PolicyState PolicyImpl::initial_state(int num_envs, int max_agents) const {
           torch::zeros({num_envs, max_agents, comm_->message_dim()}, opts)};
 }
 
+namespace {
+
+// GRU input [enc(o) || c]; `message` is undefined when there is no
+// communication.
+torch::Tensor gru_input(const torch::Tensor& x, const torch::Tensor& message) {
+  return message.defined() ? torch::cat({x, message}, 1) : x;
+}
+
+}  // namespace
+
 PolicyStep PolicyImpl::step(const ObsBatch& obs, const torch::Tensor& alive,
                             const PolicyState& state) {
   const int64_t e = alive.size(0), n = alive.size(1),
                 hidden = options_.comm.hidden;
-  torch::Tensor x = encoder_->forward(obs);  // [E*N, H]
-  torch::Tensor input =
-      comm_->message_dim() > 0
-          ? torch::cat({x, state.message.reshape({e * n, -1})}, 1)
-          : x;
-  torch::Tensor mask = alive.reshape({e * n, 1});
-  torch::Tensor h =
-      gru_->forward(input, state.h.reshape({e * n, hidden})) * mask;
+  torch::Tensor message =
+      comm_->message_dim() > 0 ? state.message.reshape({e * n, -1})
+                               : torch::Tensor();
+  torch::Tensor h_prev = state.h.reshape({e * n, hidden});
+  torch::Tensor rows = alive.reshape({e * n}).nonzero().squeeze(1);
+  torch::Tensor h;
+  if (rows.size(0) == e * n) {
+    h = gru_->forward(gru_input(encoder_->forward(obs), message), h_prev);
+  } else {
+    // Only alive agents are encoded and stepped: in Traffic Junction most slots
+    // are empty most of the time, and the GRU is most of the actor's cost.
+    // Empty slots get the zero state directly.
+    ObsBatch packed{obs.dense.index_select(0, rows),
+                    obs.sparse_index.index_select(0, rows),
+                    obs.sparse_weight.index_select(0, rows)};
+    torch::Tensor x = encoder_->forward(packed);
+    torch::Tensor packed_message =
+        message.defined() ? message.index_select(0, rows) : message;
+    torch::Tensor h_rows = gru_->forward(gru_input(x, packed_message),
+                                         h_prev.index_select(0, rows));
+    h = torch::zeros({e * n, hidden}, h_rows.options())
+            .index_copy(0, rows, h_rows);
+  }
   PolicyStep out;
   out.logits = action_head_->forward(h).reshape({e, n, -1});
   out.next.h = h.reshape({e, n, hidden});
@@ -55,8 +80,17 @@ torch::Tensor PolicyImpl::value(const torch::Tensor& h,
   torch::Tensor count = (alive.sum(2, true) - alive).clamp_min(1).unsqueeze(3);
   torch::Tensor others = (own.sum(2, true) - own) / count;  // mean over j != i
   torch::Tensor input = torch::cat({h, others}, 3);
-  return critic_out_->forward(torch::relu(critic_in_->forward(input)))
-      .squeeze(3);
+  // The critic runs on alive agent-steps only; other entries are 0 and masked
+  // out of every loss.
+  const int64_t width = input.size(3);
+  torch::Tensor rows = alive.reshape({-1}).nonzero().squeeze(1);
+  torch::Tensor v = critic_out_->forward(torch::relu(critic_in_->forward(
+                                           input.reshape({-1, width})
+                                               .index_select(0, rows))))
+                        .squeeze(1);
+  return torch::zeros({alive.numel()}, v.options())
+      .index_copy(0, rows, v)
+      .reshape(alive.sizes());
 }
 
 double PolicyImpl::actor_flops_per_agent(int n) const {
