@@ -6,9 +6,9 @@ env:
   p_arrive: -1
   vision: -1
   max_steps: 0
-  p_arrive_min: -1
+  p_arrive_min: 0.1
   curr_start: 0
-  curr_end: 0
+  curr_end: 1500
 model:
   comm: tarmac
   hidden: 128
@@ -31,7 +31,7 @@ train:
   max_grad_norm: 0.5
   bptt: 0
   shards: 2
-  threads: 2
+  threads: 1
   log_interval: 50
   checkpoint_interval: 200
 eval:

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace tarmac {
 namespace {
@@ -44,6 +45,42 @@ TEST(Stats, BootstrapIntervalIsReproducibleAndBracketsTheStatistic) {
   const Interval same = bootstrap_interval({0.5, 0.5, 0.5}, mean);
   EXPECT_DOUBLE_EQ(same.low, 0.5);
   EXPECT_DOUBLE_EQ(same.high, 0.5);
+}
+
+TEST(Stats, AverageRanksShareTies) {
+  EXPECT_EQ(average_ranks({3, 1, 3, 2}), (std::vector<double>{3.5, 1, 3.5, 2}));
+  EXPECT_EQ(average_ranks({5, 5, 5}), (std::vector<double>{2, 2, 2}));
+  EXPECT_EQ(average_ranks({}), std::vector<double>{});
+}
+
+TEST(Stats, SpearmanWithoutTiesMatchesTheTextbookFormula) {
+  // Ranks of y: 2 1 4 3 5, d = -1 1 -1 1 0: rho = 1 - 6 * 4 / (5 * 24) = 0.8.
+  EXPECT_NEAR(spearman({10, 20, 30, 40, 50}, {2, 1, 4, 3, 5}), 0.8, 1e-12);
+  // Any increasing transform gives rank correlation 1, a decreasing one -1.
+  EXPECT_NEAR(spearman({1, 2, 3, 4}, {1, 4, 9, 16}), 1.0, 1e-12);
+  EXPECT_NEAR(spearman({1, 2, 3, 4}, {0.5, 0.25, 0.125, 0.0625}), -1.0, 1e-12);
+}
+
+TEST(Stats, SpearmanAveragesTiedRanks) {
+  // y ranks 1 2 3.5 5 3.5 against 1..5: sum dx dy = 8, sum dx^2 = 10,
+  // sum dy^2 = 9.5, rho = 8 / sqrt(95) (scipy: 0.8207826816681233).
+  EXPECT_NEAR(spearman({1, 2, 3, 4, 5}, {5, 6, 7, 8, 7}), 8 / std::sqrt(95.0),
+              1e-12);
+  // Ties on both sides: ranks (1.5 1.5 3.5 3.5) and (1.5 3.5 1.5 3.5) are
+  // uncorrelated.
+  EXPECT_NEAR(spearman({1, 1, 2, 2}, {1, 2, 1, 2}), 0.0, 1e-12);
+  // x ranks 1.5 1.5 3 4, y ranks 1 2 3 4: dx = -1 -1 .5 1.5, dy = -1.5 -.5 .5
+  // 1.5, sum dx dy = 1.5 + .5 + .25 + 2.25 = 4.5, sum dx^2 = 4.5, sum dy^2 =
+  // 5: rho = 4.5 / sqrt(22.5).
+  EXPECT_NEAR(spearman({0, 0, 1, 2}, {1, 2, 3, 4}), 4.5 / std::sqrt(22.5),
+              1e-12);
+}
+
+TEST(Stats, SpearmanIsUndefinedForConstantOrTooShortSamples) {
+  EXPECT_TRUE(std::isnan(spearman({1, 1, 1}, {1, 2, 3})));
+  EXPECT_TRUE(std::isnan(spearman({1}, {2})));
+  EXPECT_TRUE(std::isnan(spearman({1, 2}, {1, 2, 3})));
+  EXPECT_TRUE(std::isnan(pearson({}, {})));
 }
 
 }  // namespace

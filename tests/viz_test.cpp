@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "image_test_util.h"
 #include "tarmac/viz/font.h"
 #include "tarmac/viz/image.h"
 #include "tarmac/viz/plot.h"
@@ -17,6 +18,7 @@
 namespace tarmac::viz {
 namespace {
 
+using testing_util::CountColor;
 using testing_util::ScratchDir;
 using testing_util::ThrowsInputError;
 
@@ -223,15 +225,6 @@ TEST(VizTicks, LabelsUseSiSuffixesForLargeValues) {
   EXPECT_EQ(format_si(42), "42");
 }
 
-// Pixels of `image` exactly equal to `color`.
-int count_color(const Image& image, Color color) {
-  int n = 0;
-  for (int y = 0; y < image.height(); ++y) {
-    for (int x = 0; x < image.width(); ++x) n += image.pixel(x, y) == color;
-  }
-  return n;
-}
-
 TEST(VizPlot, DrawsSeriesInsideTheFixedRangeOnly) {
   const Color red{220, 20, 20, 255}, green{20, 180, 20, 255};
   LinePlot plot("title", "x", "y");
@@ -241,8 +234,8 @@ TEST(VizPlot, DrawsSeriesInsideTheFixedRangeOnly) {
   const Image image = plot.render(640, 480);
   EXPECT_EQ(image.width(), 640);
   EXPECT_EQ(image.height(), 480);
-  EXPECT_GT(count_color(image, red), 500);  // a 3-pixel line across the plot
-  EXPECT_EQ(count_color(image, green), 0);  // above the range: clipped
+  EXPECT_GT(CountColor(image, red), 500);  // a 3-pixel line across the plot
+  EXPECT_EQ(CountColor(image, green), 0);  // above the range: clipped
 }
 
 TEST(VizPlot, RejectsBadInput) {

@@ -1,12 +1,16 @@
 # Traffic Junction easy, communication: none (paper Table 3).
 # Train: tarmac train --config configs/tj/easy_none.yaml --out runs/tj_easy_none
-# Seed 4: with this config TarMAC 1 round settles on one of two policies depending on the seed,
-# one at 95.9% evaluation success, one at 99.4%; seed 4 finds the second (models/README.md lists
-# every seed tried). The none baseline uses the same seed.
+# Seed 4 is the seed of the shipped model; results over seeds 1-5 are in results/traffic_junction.md.
 seed: 4
 env:
   name: traffic_junction
   difficulty: easy
+  # Arrival-rate curriculum (IC3Net's easy setting): 0.1 rising to the preset's 0.3 over the first
+  # 1500 updates. Without it, TarMAC seeds 1 and 3 settled at 95.9% (crossing platoons collide at
+  # the junction); with it seed 1 reached 98.5%.
+  p_arrive_min: 0.1
+  curr_start: 0
+  curr_end: 1500
 model:
   comm: none
   rounds: 1

@@ -2,6 +2,7 @@
 
 #include "cli/commands.h"
 #include "tarmac/bench/bench.h"
+#include "tarmac/util/subprocess.h"
 
 namespace tarmac::cli {
 
@@ -16,6 +17,7 @@ void add_bench_command(CLI::App& app) {
                   "shard workers for training cases")
       ->check(CLI::PositiveNumber);
   cmd->callback([=] {
+    opts->cli_path = self_executable();
     BenchReport r = run_bench(*opts);
     std::printf("%s\n", (*json ? bench_json(r) : bench_table(r)).c_str());
   });

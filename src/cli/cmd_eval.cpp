@@ -2,9 +2,7 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "tarmac/envs/registry.h"
 #include "tarmac/eval/evaluate.h"
-#include "tarmac/train/checkpoint.h"
 #include "tarmac/train/config.h"
 #include "tarmac/util/system_info.h"
 
@@ -36,11 +34,8 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->callback([=] {
     set_compute_threads(1);
-    CheckpointMeta meta = read_checkpoint_meta(*ckpt);
-    Config config = Config::from_yaml(meta.config_yaml, *ckpt);
-    auto probe = make_env(config.env_name(), config.env(), 1);
-    Policy policy(config.policy_options(probe->spec()));
-    load_checkpoint(*ckpt, policy, nullptr);
+    Config config;
+    Policy policy = load_checkpoint_policy(*ckpt, &config);
     EvalResult r =
         evaluate(policy, config, *episodes, static_cast<uint64_t>(*seed),
                  *greedy, *num_envs, *threads);

@@ -5,7 +5,6 @@
 // their current update without damaging their last checkpoint.
 #include <signal.h>
 #include <sys/wait.h>
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <atomic>
@@ -18,6 +17,7 @@
 
 #include "cli/commands.h"
 #include "tarmac/util/params.h"
+#include "tarmac/util/subprocess.h"
 
 namespace tarmac::cli {
 namespace {
@@ -77,21 +77,6 @@ std::vector<SweepRun> read_spec(const std::string& path, int* jobs) {
   return runs;
 }
 
-pid_t start_child(const std::string& exe,
-                  const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(exe.c_str()));
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execv(exe.c_str(), argv.data());
-    std::perror("execv");
-    _exit(127);
-  }
-  return pid;
-}
-
 }  // namespace
 
 void add_sweep_command(CLI::App& app) {
@@ -105,14 +90,8 @@ void add_sweep_command(CLI::App& app) {
   cmd->callback([=] {
     int jobs = 2;
     std::vector<SweepRun> runs = read_spec(*spec, &jobs);
-    const std::string exe =
-        std::filesystem::read_symlink("/proc/self/exe").string();
-    // No SA_RESTART: waitpid must return on a signal so that it can be passed
-    // on to the children.
-    struct sigaction action {};
-    action.sa_handler = on_sweep_signal;
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
+    const std::string exe = self_executable();
+    catch_interrupts(on_sweep_signal);
     std::map<pid_t, size_t> running;
     size_t next = 0, done = 0, skipped = 0, failed = 0;
     while (next < runs.size() || !running.empty()) {
@@ -134,7 +113,7 @@ void add_sweep_command(CLI::App& app) {
               "--force");  // a run without checkpoint has nothing worth keeping
           std::fprintf(stderr, "[sweep] %s: starting\n", r.dir.c_str());
         }
-        running[start_child(exe, args)] = next - 1;
+        running[start_process(exe, args)] = next - 1;
       }
       if (running.empty()) break;
       int status = 0;
@@ -148,7 +127,7 @@ void add_sweep_command(CLI::App& app) {
       }
       const size_t index = running[pid];
       running.erase(pid);
-      const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+      const bool ok = exited_ok(status);
       ok ? ++done : ++failed;
       std::fprintf(
           stderr, "[sweep] %s: %s\n", runs[index].dir.c_str(),

@@ -2,11 +2,14 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "cli/commands.h"
+#include "tarmac/train/checkpoint.h"
 #include "tarmac/train/config.h"
+#include "tarmac/train/distributed.h"
 #include "tarmac/train/trainer.h"
 
 namespace tarmac::cli {
@@ -27,15 +30,39 @@ void add_train_command(CLI::App& app) {
   auto resume = std::make_shared<bool>(false);
   auto quiet = std::make_shared<bool>(false);
   auto force = std::make_shared<bool>(false);
+  auto threads = std::make_shared<int>(0);
+  auto dist = std::make_shared<DistOptions>();
   cmd->add_option("--config", *config_path, "YAML config file");
-  cmd->add_option("--out", *out, "run directory")->required();
+  cmd->add_option("--out", *out, "run directory (written by rank 0 only)")
+      ->required();
   cmd->add_option("overrides", *overrides,
                   "key=value overrides, e.g. model.comm=none");
   cmd->add_flag("--resume", *resume,
                 "continue the run in --out from its last checkpoint");
   cmd->add_flag("--quiet", *quiet, "no progress output");
   cmd->add_flag("--force", *force, "replace a previous run in --out");
+  cmd->add_option("--threads", *threads,
+                  "shard workers of this process, also with --resume "
+                  "(default: train.threads; results do not depend on it)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--world-size", dist->world_size,
+                  "number of cooperating processes (ranks)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--rank", dist->rank, "this process's rank, 0..world-1")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--master", dist->master,
+                  "HOST:PORT where rank 0 serves the rendezvous store")
+      ->capture_default_str();
+  cmd->add_option("--dist-host", dist->bind_host,
+                  "address this rank's Gloo traffic uses (default: the local "
+                  "address of the route to the master)");
+  cmd->add_option("--dist-timeout", dist->timeout_s,
+                  "seconds to wait for a peer before stopping with an error")
+      ->capture_default_str()
+      ->check(CLI::Range(3.0, 86400.0));
   cmd->callback([=] {
+    const bool root = dist->rank == 0;
+    const std::string ckpt = *out + "/checkpoint.pt";
     Config config;
     if (*resume) {
       if (!config_path->empty() || !overrides->empty()) {
@@ -44,12 +71,20 @@ void add_train_command(CLI::App& app) {
             "and "
             "overrides");
       }
+      // Ranks other than 0 need no checkpoint, but check the split against
+      // one when it is there, so that all ranks refuse a bad split at once.
+      if (root || std::filesystem::exists(ckpt)) {
+        Trainer::check_split(
+            Config::from_yaml(read_checkpoint_meta(ckpt).config_yaml, ckpt),
+            dist->world_size);
+      }
     } else {
       config = config_path->empty()
                    ? Config::from_yaml("", "defaults", *overrides)
                    : Config::load(*config_path, *overrides);
+      Trainer::check_split(config, dist->world_size);
     }
-    if (!*resume && !*force) {
+    if (root && !*resume && !*force) {
       for (const char* file : {"checkpoint.pt", "metrics.csv"}) {
         if (std::filesystem::exists(*out + "/" + file)) {
           throw InputError(
@@ -60,7 +95,12 @@ void add_train_command(CLI::App& app) {
     }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    Trainer trainer(config, *out, *resume, !*quiet);
+    RunOptions options;
+    options.resume = *resume;
+    options.progress = !*quiet;
+    options.threads = *threads;
+    options.comm = std::make_shared<Communicator>(*dist);
+    Trainer trainer(config, *out, options);
     if (!trainer.run(&g_stop))
       throw std::runtime_error("interrupted; last checkpoint kept");
   });

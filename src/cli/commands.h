@@ -20,8 +20,17 @@ void add_bench_command(CLI::App& app);
 // `tarmac sweep --spec FILE`.
 void add_sweep_command(CLI::App& app);
 
+// `tarmac launch --nproc N -- train ...`.
+void add_launch_command(CLI::App& app);
+
 // `tarmac report RUN_DIRS... --out DIR`: aggregate runs over seeds.
 void add_report_command(CLI::App& app);
+// `tarmac replay --checkpoint F --episodes N --seed S --out DIR`.
+void add_replay_command(CLI::App& app);
+// `tarmac render REPLAY --out F.gif [--frames DIR]`.
+void add_render_command(CLI::App& app);
+// `tarmac analyze REPLAY_DIR --figure NAME --out DIR`: paper Figure 4.
+void add_analyze_command(CLI::App& app);
 
 }  // namespace tarmac::cli
 

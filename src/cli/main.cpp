@@ -18,7 +18,11 @@ int main(int argc, char** argv) {
   tarmac::cli::add_eval_command(app);
   tarmac::cli::add_bench_command(app);
   tarmac::cli::add_sweep_command(app);
+  tarmac::cli::add_launch_command(app);
   tarmac::cli::add_report_command(app);
+  tarmac::cli::add_replay_command(app);
+  tarmac::cli::add_render_command(app);
+  tarmac::cli::add_analyze_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

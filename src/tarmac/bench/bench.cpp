@@ -173,8 +173,10 @@ BenchReport run_bench(const BenchOptions& options) {
       report.cases.push_back(c);
     }
   }
-  std::filesystem::remove_all(tmp);
   report.peak_rss_mb = peak_rss_kb() / 1024.0;
+  report.dist =
+      run_dist_bench(options.quick, options.cli_path, (tmp / "dist").string());
+  std::filesystem::remove_all(tmp);
   return report;
 }
 
@@ -197,6 +199,15 @@ std::string bench_json(const BenchReport& r) {
     k["threads"] = c.threads;
     j["cases"].push_back(k);
   }
+  const DistBenchResult& d = r.dist;
+  j["distributed"] =
+      nlohmann::ordered_json{{"name", d.name},
+                             {"bucket_floats", d.bucket_floats},
+                             {"exchange_ms", d.exchange_ms},
+                             {"allreduce_ms", d.allreduce_ms},
+                             {"env_steps_per_s_1_rank", d.env_steps_per_s_1},
+                             {"env_steps_per_s_2_ranks", d.env_steps_per_s_2},
+                             {"speedup_2_ranks", d.speedup}};
   return j.dump(2);
 }
 
@@ -222,6 +233,22 @@ std::string bench_table(const BenchReport& r) {
   std::snprintf(line, sizeof(line), "peak resident memory: %.0f MiB\n",
                 r.peak_rss_mb);
   os << line;
+  const DistBenchResult& d = r.dist;
+  std::snprintf(line, sizeof(line),
+                "distributed %s, 2 ranks: gradient exchange %.2f ms per update "
+                "(bucket of %lld floats per slice; a sum all-reduce of it "
+                "%.2f ms)\n",
+                d.name.c_str(), d.exchange_ms,
+                static_cast<long long>(d.bucket_floats), d.allreduce_ms);
+  os << line;
+  if (d.speedup > 0) {
+    std::snprintf(line, sizeof(line),
+                  "distributed %s training, 1 shard worker per rank: 1 rank "
+                  "%.0f env-steps/s, 2 ranks %.0f env-steps/s, x%.2f\n",
+                  d.name.c_str(), d.env_steps_per_s_1, d.env_steps_per_s_2,
+                  d.speedup);
+    os << line;
+  }
   return os.str();
 }
 

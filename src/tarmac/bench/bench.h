@@ -8,11 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "tarmac/bench/dist_bench.h"
+
 namespace tarmac {
 
 struct BenchOptions {
   bool quick = false;  // fewer repetitions (for smoke tests)
   int threads = 2;     // shard workers for the training cases
+  // The `tarmac` executable, which the 1- and 2-rank throughput cases start
+  // ("" skips them).
+  std::string cli_path;
 };
 
 // One (environment preset, model) case.
@@ -37,6 +42,7 @@ struct BenchReport {
   std::vector<BenchCase> cases;
   double peak_rss_mb =
       0;  // of this process after all cases, i.e. of the largest training case
+  DistBenchResult dist;
 };
 
 // Runs every measurement; progress lines go to stderr.

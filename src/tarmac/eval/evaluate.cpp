@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tarmac/envs/registry.h"
+#include "tarmac/train/checkpoint.h"
 #include "tarmac/train/rollout.h"
 #include "tarmac/util/parallel.h"
 #include "tarmac/util/rng.h"
@@ -15,6 +16,28 @@ uint64_t eval_episode_seed(uint64_t seed, uint64_t index) {
   // The salt separates evaluation streams from training streams
   // derive_seed(seed, update).
   return derive_seed(derive_seed(seed, 0xE7A1'0000'0000'0000ULL), index);
+}
+
+std::vector<Rng> start_eval_episodes(BatchedEnv& env, uint64_t seed,
+                                     int first_episode) {
+  // Evaluate at the final curriculum stage, not at its easy start.
+  env.set_epoch(std::numeric_limits<int>::max());
+  std::vector<Rng> rngs;
+  for (int e = 0; e < env.spec().num_envs; ++e) {
+    const uint64_t s = eval_episode_seed(seed, first_episode + e);
+    env.reset(e, derive_seed(s, 0));
+    rngs.emplace_back(derive_seed(s, 1));
+  }
+  return rngs;
+}
+
+Policy load_checkpoint_policy(const std::string& checkpoint, Config* config) {
+  const CheckpointMeta meta = read_checkpoint_meta(checkpoint);
+  *config = Config::from_yaml(meta.config_yaml, checkpoint);
+  auto probe = make_env(config->env_name(), config->env(), 1);
+  Policy policy(config->policy_options(probe->spec()));
+  load_checkpoint(checkpoint, policy, nullptr);
+  return policy;
 }
 
 EvalResult evaluate(Policy& policy, const Config& config, int episodes,
@@ -36,14 +59,7 @@ EvalResult evaluate(Policy& policy, const Config& config, int episodes,
     const int start = b * num_envs;
     const int batch = std::min(num_envs, episodes - start);
     auto env = make_env(config.env_name(), config.env(), batch);
-    // Evaluate at the final curriculum stage, not at its easy start.
-    env->set_epoch(std::numeric_limits<int>::max());
-    std::vector<Rng> rngs;
-    for (int e = 0; e < batch; ++e) {
-      const uint64_t s = eval_episode_seed(seed, start + e);
-      env->reset(e, derive_seed(s, 0));
-      rngs.emplace_back(derive_seed(s, 1));
-    }
+    std::vector<Rng> rngs = start_eval_episodes(*env, seed, start);
     Rollout r =
         collect_rollout(policy, *env, rngs, greedy, /*with_grad=*/false);
     Batch& res = out[b];

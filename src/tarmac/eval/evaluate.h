@@ -7,9 +7,12 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
+#include "tarmac/envs/env.h"
 #include "tarmac/models/policy.h"
 #include "tarmac/train/config.h"
+#include "tarmac/util/rng.h"
 
 namespace tarmac {
 
@@ -27,6 +30,18 @@ struct EvalResult {
 // and action draws are derived from it); never equal to a training episode's
 // seed in practice.
 uint64_t eval_episode_seed(uint64_t seed, uint64_t index);
+
+// Moves `env` to the final curriculum stage, resets its slot e to evaluation
+// episode first_episode + e under `seed`, and returns the action samplers of
+// those episodes, one per slot: how evaluate() and replays start episodes, so
+// replay episode k is evaluation episode k.
+std::vector<Rng> start_eval_episodes(BatchedEnv& env, uint64_t seed,
+                                     int first_episode);
+
+// The policy stored in `checkpoint`, built from the config the checkpoint
+// carries (copied to `config`); throws InputError naming the file when it is
+// missing, corrupt or mismatched.
+Policy load_checkpoint_policy(const std::string& checkpoint, Config* config);
 
 // Runs `episodes` episodes of the config's environment with `policy`,
 // `num_envs` at a time, up to `threads` batches at once. Episode k depends only

@@ -4,10 +4,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 
 #include "tarmac/eval/report_plots.h"
+#include "tarmac/util/file_io.h"
 #include "tarmac/util/params.h"
 #include "tarmac/viz/ticks.h"
 
@@ -41,13 +41,6 @@ std::string per_seed(const GroupReport& group, bool percent) {
            format_value(run.value, percent);
   }
   return out.empty() ? "-" : out;
-}
-
-void write_text_file(const std::string& path, const std::string& contents) {
-  std::ofstream out(path, std::ios::trunc);
-  out << contents;
-  out.close();
-  if (!out) throw InputError("cannot write '" + path + "'");
 }
 
 }  // namespace

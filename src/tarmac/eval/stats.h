@@ -1,6 +1,6 @@
 // Statistics for aggregating runs over seeds (the experiment report): mean and
 // standard error, the interquartile mean, and percentile-bootstrap confidence
-// intervals.
+// intervals; and rank correlation for the interpretation figures.
 #ifndef TARMAC_EVAL_STATS_H_
 #define TARMAC_EVAL_STATS_H_
 
@@ -38,6 +38,19 @@ Interval bootstrap_interval(
 // Linearly interpolated quantile q in [0, 1] of a sample (numpy's default
 // method).
 double quantile(std::vector<double> x, double q);
+
+// Ranks 1..n of the values of `x` in ascending order, tied values sharing the
+// mean of the ranks they span (the "average" method, scipy's rankdata).
+std::vector<double> average_ranks(const std::vector<double>& x);
+
+// Pearson correlation coefficient of two samples of equal length; NaN when
+// the lengths differ, n < 2, or either sample is constant.
+double pearson(const std::vector<double>& x, const std::vector<double>& y);
+
+// Spearman's rank correlation: the Pearson correlation of the average ranks
+// of x and of y, so ties are handled as scipy.stats.spearmanr does (paper
+// section 5.2 reports it for Figure 4c). NaN as for pearson().
+double spearman(const std::vector<double>& x, const std::vector<double>& y);
 
 }  // namespace tarmac
 

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "tarmac/util/params.h"
 
@@ -37,32 +38,36 @@ void open_archive(const std::string& path,
   }
 }
 
-}  // namespace
+void open_archive_bytes(const std::string& bytes, const std::string& origin,
+                        torch::serialize::InputArchive* archive) {
+  try {
+    archive->load_from(bytes.data(), bytes.size());
+  } catch (const std::exception& e) {
+    throw InputError("checkpoint '" + origin +
+                     "' is corrupt or not a tarmac checkpoint: " +
+                     std::string(e.what()).substr(0, 200));
+  }
+}
 
-void save_checkpoint(const std::string& path, Policy& policy,
-                     torch::optim::Optimizer* optimizer,
-                     const CheckpointMeta& meta) {
-  torch::serialize::OutputArchive archive;
+void build_archive(Policy& policy, torch::optim::Optimizer* optimizer,
+                   const CheckpointMeta& meta,
+                   torch::serialize::OutputArchive* archive) {
   torch::serialize::OutputArchive model;
   policy->save(model);
-  archive.write("model", model);
+  archive->write("model", model);
   if (optimizer != nullptr) {
     torch::serialize::OutputArchive optim;
     optimizer->save(optim);
-    archive.write("optimizer", optim);
+    archive->write("optimizer", optim);
   }
-  archive.write("format_version", torch::tensor(kFormatVersion));
-  archive.write("update", torch::tensor(meta.update));
-  archive.write("env_steps", torch::tensor(meta.env_steps));
-  archive.write("config", string_tensor(meta.config_yaml));
-  const std::string tmp = path + ".tmp";
-  archive.save_to(tmp);
-  std::filesystem::rename(tmp, path);
+  archive->write("format_version", torch::tensor(kFormatVersion));
+  archive->write("update", torch::tensor(meta.update));
+  archive->write("env_steps", torch::tensor(meta.env_steps));
+  archive->write("config", string_tensor(meta.config_yaml));
 }
 
-CheckpointMeta read_checkpoint_meta(const std::string& path) {
-  torch::serialize::InputArchive archive;
-  open_archive(path, &archive);
+CheckpointMeta read_meta(torch::serialize::InputArchive& archive,
+                         const std::string& path) {
   CheckpointMeta meta;
   try {
     // A fresh tensor per key: reading into a defined tensor tries to resize its
@@ -89,10 +94,9 @@ CheckpointMeta read_checkpoint_meta(const std::string& path) {
   return meta;
 }
 
-void load_checkpoint(const std::string& path, Policy& policy,
-                     torch::optim::Optimizer* optimizer) {
-  torch::serialize::InputArchive archive;
-  open_archive(path, &archive);
+void load_state(torch::serialize::InputArchive& archive,
+                const std::string& path, Policy& policy,
+                torch::optim::Optimizer* optimizer) {
   try {
     torch::serialize::InputArchive model;
     archive.read("model", model);
@@ -123,6 +127,54 @@ void load_checkpoint(const std::string& path, Policy& policy,
                      "' does not match the model of its config: " +
                      std::string(e.what()).substr(0, 200));
   }
+}
+
+}  // namespace
+
+void save_checkpoint(const std::string& path, Policy& policy,
+                     torch::optim::Optimizer* optimizer,
+                     const CheckpointMeta& meta) {
+  torch::serialize::OutputArchive archive;
+  build_archive(policy, optimizer, meta, &archive);
+  const std::string tmp = path + ".tmp";
+  archive.save_to(tmp);
+  std::filesystem::rename(tmp, path);
+}
+
+std::string checkpoint_bytes(Policy& policy, torch::optim::Optimizer* optimizer,
+                             const CheckpointMeta& meta) {
+  torch::serialize::OutputArchive archive;
+  build_archive(policy, optimizer, meta, &archive);
+  std::ostringstream out;
+  archive.save_to(out);
+  return out.str();
+}
+
+CheckpointMeta read_checkpoint_meta(const std::string& path) {
+  torch::serialize::InputArchive archive;
+  open_archive(path, &archive);
+  return read_meta(archive, path);
+}
+
+CheckpointMeta read_checkpoint_meta_bytes(const std::string& bytes,
+                                          const std::string& origin) {
+  torch::serialize::InputArchive archive;
+  open_archive_bytes(bytes, origin, &archive);
+  return read_meta(archive, origin);
+}
+
+void load_checkpoint(const std::string& path, Policy& policy,
+                     torch::optim::Optimizer* optimizer) {
+  torch::serialize::InputArchive archive;
+  open_archive(path, &archive);
+  load_state(archive, path, policy, optimizer);
+}
+
+void load_checkpoint_bytes(const std::string& bytes, const std::string& origin,
+                           Policy& policy, torch::optim::Optimizer* optimizer) {
+  torch::serialize::InputArchive archive;
+  open_archive_bytes(bytes, origin, &archive);
+  load_state(archive, origin, policy, optimizer);
 }
 
 }  // namespace tarmac

@@ -27,15 +27,28 @@ void save_checkpoint(const std::string& path, Policy& policy,
                      torch::optim::Optimizer* optimizer,
                      const CheckpointMeta& meta);
 
+// The checkpoint of `policy`, `optimizer` and `meta` as the bytes of its file
+// (how distributed ranks receive rank 0's state).
+std::string checkpoint_bytes(Policy& policy, torch::optim::Optimizer* optimizer,
+                             const CheckpointMeta& meta);
+
 // Reads only the metadata (config and position) of the checkpoint at `path`;
 // throws InputError if the file is missing or not a tarmac checkpoint.
 CheckpointMeta read_checkpoint_meta(const std::string& path);
+
+// read_checkpoint_meta() on checkpoint bytes; `origin` names them in errors.
+CheckpointMeta read_checkpoint_meta_bytes(const std::string& bytes,
+                                          const std::string& origin);
 
 // Loads parameters into `policy` (built from the checkpoint's config) and, if
 // given, the optimizer state; throws InputError naming the file when it is
 // missing, corrupt or mismatched.
 void load_checkpoint(const std::string& path, Policy& policy,
                      torch::optim::Optimizer* optimizer);
+
+// load_checkpoint() on checkpoint bytes; `origin` names them in errors.
+void load_checkpoint_bytes(const std::string& bytes, const std::string& origin,
+                           Policy& policy, torch::optim::Optimizer* optimizer);
 
 }  // namespace tarmac
 

@@ -2,15 +2,19 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 #include "tarmac/envs/registry.h"
 #include "tarmac/eval/evaluate.h"
 #include "tarmac/train/checkpoint.h"
 #include "tarmac/train/rollout.h"
 #include "tarmac/util/parallel.h"
+#include "tarmac/util/params.h"
 #include "tarmac/util/rng.h"
 #include "tarmac/util/system_info.h"
 
@@ -27,17 +31,94 @@ void write_file(const std::string& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
+// Columns of a shard's row in the first exchange (float64): the sums behind
+// the batch-wide advantage normalisation, its episode statistics, its rank's
+// stop request and weights fingerprint, then its environment metric sums.
+enum SumColumn {
+  kCount,
+  kAdvSum,
+  kAdvSqSum,
+  kEpisodes,
+  kSuccess,
+  kReward,
+  kLength,
+  kStop,
+  kWeights,
+  kEnvMetrics
+};
+
+// A hash of the bits of `params` that a double holds exactly (52 bits).
+double weights_fingerprint(const std::vector<torch::Tensor>& params) {
+  uint64_t hash = 1469598103934665603ull;  // FNV-1a
+  for (const auto& p : params) {
+    const torch::Tensor t = p.detach().contiguous();
+    const auto* bytes = static_cast<const uint8_t*>(t.data_ptr());
+    for (size_t i = 0; i < t.nbytes(); ++i) {
+      hash = (hash ^ bytes[i]) * 1099511628211ull;
+    }
+  }
+  return static_cast<double>(hash & ((1ull << 52) - 1));
+}
+// A shard's row in the second exchange (float32, the gradient bucket): its
+// flattened gradients, then its three losses. The losses are float32 tensors,
+// so they travel without rounding.
+constexpr int kLossColumns = 3;
+
+RunOptions alone(bool resume, bool progress) {
+  RunOptions options;
+  options.resume = resume;
+  options.progress = progress;
+  return options;
+}
+
 }  // namespace
 
 Trainer::Trainer(const Config& config, const std::string& out_dir, bool resume,
                  bool progress)
-    : config_(config), out_dir_(out_dir), progress_(progress), resume_(resume) {
-  const std::string ckpt = out_dir_ + "/checkpoint.pt";
-  CheckpointMeta meta;
-  if (resume_) {
-    meta = read_checkpoint_meta(ckpt);
-    config_ = Config::from_yaml(meta.config_yaml, ckpt);
+    : Trainer(config, out_dir, alone(resume, progress)) {}
+
+Trainer::Trainer(const Config& config, const std::string& out_dir,
+                 const RunOptions& options)
+    : config_(config),
+      out_dir_(out_dir),
+      progress_(options.progress),
+      comm_(options.comm ? options.comm : std::make_shared<Communicator>()),
+      resume_(options.resume) {
+  // Parallelism comes only from running shards side by side; every tensor op is
+  // single-threaded, because a multi-threaded BLAS changes floating-point
+  // results with the thread count.
+  set_compute_threads(1);
+  // Without --resume, the threads of this process's own config.
+  const int threads = options.threads > 0 ? options.threads
+                      : resume_           ? 0
+                                          : config.get_int("train.threads");
+  if (comm_->rank() == 0) {
+    const std::string state = start_root(threads);
+    if (comm_->world_size() > 1) comm_->broadcast(state);
+  } else {
+    start_peer(comm_->broadcast(""), config, threads);
   }
+}
+
+void Trainer::check_split(const Config& config, int world_size) {
+  const int num_envs = config.get_int("train.num_envs");
+  const int shard_count = config.get_int("train.shards");
+  if (num_envs % shard_count != 0) {
+    throw InputError("train.num_envs (" + std::to_string(num_envs) +
+                     ") must be a multiple of train.shards (" +
+                     std::to_string(shard_count) + ")");
+  }
+  if (shard_count % world_size != 0) {
+    throw InputError("train.shards (" + std::to_string(shard_count) +
+                     ") must be a multiple of the world size (" +
+                     std::to_string(world_size) +
+                     "): every rank trains the same number of slices of the "
+                     "batch (train.num_envs must stay a multiple of "
+                     "train.shards)");
+  }
+}
+
+void Trainer::build() {
   if (config_.get_int("train.checkpoint_interval") %
           config_.get_int("train.log_interval") !=
       0) {
@@ -46,32 +127,37 @@ Trainer::Trainer(const Config& config, const std::string& out_dir, bool resume,
     throw InputError(
         "train.checkpoint_interval must be a multiple of train.log_interval");
   }
-  const int num_envs = config_.get_int("train.num_envs");
+  check_split(config_, comm_->world_size());
   const int shard_count = config_.get_int("train.shards");
-  if (num_envs % shard_count != 0) {
-    throw InputError("train.num_envs (" + std::to_string(num_envs) +
-                     ") must be a multiple of train.shards (" +
-                     std::to_string(shard_count) + ")");
-  }
-  // Parallelism comes only from running shards side by side; every tensor op is
-  // single-threaded, because a multi-threaded BLAS changes floating-point
-  // results with the thread count.
-  set_compute_threads(1);
+  const int per_shard = config_.get_int("train.num_envs") / shard_count;
+  const int local = shard_count / comm_->world_size();
   torch::manual_seed(static_cast<uint64_t>(config_.get_int("seed")));
-  for (int i = 0; i < shard_count; ++i) {
+  for (int i = 0; i < local; ++i) {
     Shard sh;
-    sh.env =
-        make_env(config_.env_name(), config_.env(), num_envs / shard_count);
-    sh.env_offset = i * (num_envs / shard_count);
+    sh.env = make_env(config_.env_name(), config_.env(), per_shard);
+    sh.env_offset = (comm_->rank() * local + i) * per_shard;
     shards_.push_back(std::move(sh));
   }
   policy_ = Policy(config_.policy_options(shards_[0].env->spec()));
   params_ = policy_->parameters();
+  param_count_ = 0;
+  for (const auto& p : params_) param_count_ += p.numel();
   optimizer_ = std::make_unique<torch::optim::RMSprop>(
       policy_->parameters(),
       torch::optim::RMSpropOptions(config_.get_double("train.lr"))
           .alpha(config_.get_double("train.rmsprop_alpha"))
           .eps(config_.get_double("train.rmsprop_eps")));
+}
+
+std::string Trainer::start_root(int threads) {
+  const std::string ckpt = out_dir_ + "/checkpoint.pt";
+  CheckpointMeta meta;
+  if (resume_) {
+    meta = read_checkpoint_meta(ckpt);
+    config_ = Config::from_yaml(meta.config_yaml, ckpt);
+  }
+  if (threads > 0) config_.set("train.threads", std::to_string(threads));
+  build();
   if (resume_) {
     load_checkpoint(ckpt, policy_, optimizer_.get());
     start_update_ = meta.update;
@@ -87,9 +173,44 @@ Trainer::Trainer(const Config& config, const std::string& out_dir, bool resume,
     }
     write_file(out_dir_ + "/config.yaml", config_.to_yaml());
   }
+  if (comm_->world_size() == 1) return "";
+  // Even a fresh run sends its weights: ranks on other machines or builds
+  // must not rely on initialising identically.
+  meta.update = start_update_;
+  meta.env_steps = env_steps_;
+  meta.config_yaml = config_.to_yaml();
+  return checkpoint_bytes(policy_, optimizer_.get(), meta);
 }
 
-void Trainer::shard_forward(int index, int64_t update) {
+void Trainer::start_peer(const std::string& state, const Config& own,
+                         int threads) {
+  const std::string origin = "state received from rank 0";
+  const CheckpointMeta meta = read_checkpoint_meta_bytes(state, origin);
+  config_ = Config::from_yaml(meta.config_yaml, origin);
+  if (!resume_) {
+    // Only the thread count may differ between ranks.
+    Config mine = own;
+    mine.set("train.threads", std::to_string(config_.get_int("train.threads")));
+    const std::string a = mine.to_yaml(), b = config_.to_yaml();
+    if (a != b) {
+      std::istringstream in_a(a), in_b(b);
+      std::string line_a, line_b;
+      while (std::getline(in_a, line_a) && std::getline(in_b, line_b) &&
+             line_a == line_b) {
+      }
+      throw InputError("rank " + std::to_string(comm_->rank()) +
+                       "'s config differs from rank 0's: '" + line_a +
+                       "' here, '" + line_b + "' on rank 0");
+    }
+  }
+  if (threads > 0) config_.set("train.threads", std::to_string(threads));
+  build();
+  load_checkpoint_bytes(state, origin, policy_, optimizer_.get());
+  start_update_ = meta.update;
+  env_steps_ = meta.env_steps;
+}
+
+void Trainer::shard_forward(int index, int64_t update, torch::Tensor& sums) {
   Shard& sh = shards_[index];
   const EnvSpec& s = sh.env->spec();
   const int e_count = s.num_envs, n = s.max_agents;
@@ -136,28 +257,31 @@ void Trainer::shard_forward(int index, int64_t update) {
       config_.get_bool("train.critic_detach") ? hidden.detach() : hidden,
       actions, sh.alive);
   sh.advantage = (sh.ret - sh.value).detach();
-  sh.count = sh.alive.sum().item<double>();
-  sh.adv_sum = (sh.advantage * sh.alive).sum().item<double>();
-  sh.adv_sq_sum = (sh.advantage.pow(2) * sh.alive).sum().item<double>();
 
-  sh.stats = UpdateStats();
+  double* row = sums.data_ptr<double>() + index * sums.size(1);
+  row[kCount] = sh.alive.sum().item<double>();
+  row[kAdvSum] = (sh.advantage * sh.alive).sum().item<double>();
+  row[kAdvSqSum] = (sh.advantage.pow(2) * sh.alive).sum().item<double>();
   const auto names = sh.env->episode_metric_names();
-  sh.stats.env_metrics.assign(names.size(), 0.0);
+  double* metrics = row + kEnvMetrics;
+  std::fill(metrics, metrics + names.size(), 0.0);
+  row[kReward] = row[kLength] = row[kSuccess] = 0;
   std::vector<float> m(names.size());
   for (int e = 0; e < e_count; ++e) {
     sh.env->episode_metrics(e, m.data());
-    for (size_t j = 0; j < m.size(); ++j) sh.stats.env_metrics[j] += m[j];
-    sh.stats.reward += r.episode_reward[e];
-    sh.stats.length += sh.env->steps(e);
+    for (size_t j = 0; j < m.size(); ++j) metrics[j] += m[j];
+    row[kReward] += r.episode_reward[e];
+    row[kLength] += sh.env->steps(e);
   }
   for (size_t j = 0; j < names.size(); ++j) {
-    if (names[j] == "success") sh.stats.success = sh.stats.env_metrics[j];
+    if (names[j] == "success") row[kSuccess] = metrics[j];
   }
-  sh.stats.episodes = e_count;
+  row[kEpisodes] = e_count;
 }
 
 void Trainer::shard_backward(int index, double count, double adv_mean,
-                             double adv_std, double entropy_coef) {
+                             double adv_std, double entropy_coef,
+                             torch::Tensor& grads) {
   Shard& sh = shards_[index];
   torch::Tensor advantage = sh.advantage;
   if (config_.get_bool("train.normalize_advantages")) {
@@ -173,53 +297,99 @@ void Trainer::shard_backward(int index, double count, double adv_mean,
   torch::Tensor loss = policy_loss +
                        config_.get_double("train.value_coef") * value_loss -
                        entropy_coef * entropy_mean;
-  sh.grads = torch::autograd::grad(
+  const std::vector<torch::Tensor> shard_grads = torch::autograd::grad(
       {loss}, params_, /*grad_outputs=*/{}, /*retain_graph=*/false,
       /*create_graph=*/false, /*allow_unused=*/true);
-  sh.stats.policy_loss = policy_loss.item<double>();
-  sh.stats.value_loss = value_loss.item<double>();
-  sh.stats.entropy = entropy_mean.item<double>();
+  torch::Tensor row = grads[index];
+  int64_t offset = 0;
+  for (size_t p = 0; p < params_.size(); ++p) {
+    const int64_t numel = params_[p].numel();
+    // An unused parameter keeps its zeros, which add like a missing gradient.
+    if (shard_grads[p].defined())
+      row.narrow(0, offset, numel).copy_(shard_grads[p].reshape({numel}));
+    offset += numel;
+  }
+  float* losses = row.data_ptr<float>() + param_count_;
+  losses[0] = policy_loss.item<float>();
+  losses[1] = value_loss.item<float>();
+  losses[2] = entropy_mean.item<float>();
   // Free the graph's tensors before the next update.
   sh.log_prob = sh.entropy = sh.value = sh.advantage = sh.ret = torch::Tensor();
 }
 
-UpdateStats Trainer::train_update(int64_t update) {
-  const int shard_count = static_cast<int>(shards_.size());
+int64_t Trainer::sums_row_size() const {
+  return kEnvMetrics +
+         static_cast<int64_t>(shards_[0].env->episode_metric_names().size());
+}
+
+int64_t Trainer::bucket_row_size() const { return param_count_ + kLossColumns; }
+
+UpdateStats Trainer::train_update(int64_t update, bool stop_requested) {
+  const int local = static_cast<int>(shards_.size());
   const int threads = config_.get_int("train.threads");
+  const size_t metric_count = shards_[0].env->episode_metric_names().size();
+  torch::Tensor local_sums =
+      torch::zeros({local, sums_row_size()}, torch::kFloat64);
   // OpenMP thread counts are per thread, so each worker pins its own to 1.
-  parallel_for(shard_count, threads, [&](int i) {
+  parallel_for(local, threads, [&](int i) {
     at::set_num_threads(1);
-    shard_forward(i, update);
+    shard_forward(i, update, local_sums);
   });
+  local_sums.select(1, kStop).fill_(stop_requested ? 1.0 : 0.0);
+  if (comm_->world_size() > 1)
+    local_sums.select(1, kWeights).fill_(weights_fingerprint(params_));
+  // Every rank sees every shard's row, in global shard order, and adds them in
+  // that order: the same sums whatever the thread count or number of ranks.
+  const torch::Tensor sums = comm_->all_gather(local_sums);
+  const int shard_count = static_cast<int>(sums.size(0));
+  const auto sum_row = [&](int s) {
+    return sums.data_ptr<double>() + s * sums.size(1);
+  };
+  for (int s = 0; s < shard_count; ++s) {
+    // Ranks apply the same step to the same gradients, so their weights agree
+    // to the bit unless their CPUs round differently.
+    if (sum_row(s)[kWeights] != sum_row(0)[kWeights]) {
+      throw std::runtime_error(
+          "at update " + std::to_string(update) + ", the weights of rank " +
+          std::to_string(s / local) +
+          " differ from rank 0's: the ranks compute with different "
+          "floating-point kernels (other CPUs or settings); set "
+          "ATEN_CPU_CAPABILITY and OPENBLAS_CORETYPE to the same values for "
+          "every rank");
+    }
+  }
   double count = 0, adv_sum = 0, adv_sq_sum = 0;
-  for (const Shard& sh :
-       shards_) {  // fixed order: the same sums whatever the thread count
-    count += sh.count;
-    adv_sum += sh.adv_sum;
-    adv_sq_sum += sh.adv_sq_sum;
+  for (int s = 0; s < shard_count; ++s) {
+    count += sum_row(s)[kCount];
+    adv_sum += sum_row(s)[kAdvSum];
+    adv_sq_sum += sum_row(s)[kAdvSqSum];
   }
   count = std::max(1.0, count);
   const double adv_mean = adv_sum / count;
   const double adv_std =
       std::sqrt(std::max(0.0, adv_sq_sum / count - adv_mean * adv_mean));
   const double ent_coef = entropy_coef(update);
-  parallel_for(shard_count, threads, [&](int i) {
+  torch::Tensor local_grads =
+      torch::zeros({local, bucket_row_size()}, torch::kFloat32);
+  parallel_for(local, threads, [&](int i) {
     at::set_num_threads(1);
-    shard_backward(i, count, adv_mean, adv_std, ent_coef);
+    shard_backward(i, count, adv_mean, adv_std, ent_coef, local_grads);
   });
+  // The one flat gradient bucket of this update.
+  const torch::Tensor grads = comm_->all_gather(local_grads);
   {
     torch::NoGradGuard no_grad;
-    for (size_t p = 0; p < params_.size(); ++p) {
-      torch::Tensor sum;
-      for (const Shard& sh : shards_) {
-        if (!sh.grads[p].defined()) continue;
-        sum = sum.defined() ? sum + sh.grads[p] : sh.grads[p].clone();
-      }
-      params_[p].mutable_grad() =
-          sum.defined() ? sum : torch::zeros_like(params_[p]);
+    torch::Tensor sum = grads[0].narrow(0, 0, param_count_).clone();
+    for (int s = 1; s < shard_count; ++s)
+      sum.add_(grads[s].narrow(0, 0, param_count_));
+    int64_t offset = 0;
+    for (auto& param : params_) {
+      const int64_t numel = param.numel();
+      param.mutable_grad() =
+          sum.narrow(0, offset, numel).view_as(param).clone();
+      offset += numel;
     }
   }
-  for (Shard& sh : shards_) sh.grads.clear();
   double grad_norm = 0;
   const double max_norm = config_.get_double("train.max_grad_norm");
   if (max_norm > 0)
@@ -227,17 +397,20 @@ UpdateStats Trainer::train_update(int64_t update) {
   optimizer_->step();
 
   UpdateStats st;
-  st.env_metrics.assign(shards_[0].stats.env_metrics.size(), 0.0);
-  for (const Shard& sh : shards_) {
-    st.episodes += sh.stats.episodes;
-    st.success += sh.stats.success;
-    st.reward += sh.stats.reward;
-    st.length += sh.stats.length;
-    st.policy_loss += sh.stats.policy_loss;
-    st.value_loss += sh.stats.value_loss;
-    st.entropy += sh.stats.entropy;
-    for (size_t j = 0; j < st.env_metrics.size(); ++j)
-      st.env_metrics[j] += sh.stats.env_metrics[j];
+  st.env_metrics.assign(metric_count, 0.0);
+  for (int s = 0; s < shard_count; ++s) {
+    const double* row = sum_row(s);
+    const float* losses = grads[s].data_ptr<float>() + param_count_;
+    st.episodes += row[kEpisodes];
+    st.success += row[kSuccess];
+    st.reward += row[kReward];
+    st.length += row[kLength];
+    st.policy_loss += losses[0];
+    st.value_loss += losses[1];
+    st.entropy += losses[2];
+    for (size_t j = 0; j < metric_count; ++j)
+      st.env_metrics[j] += row[kEnvMetrics + j];
+    st.stop = st.stop || row[kStop] != 0;
   }
   st.grad_norm = grad_norm;
   st.agent_steps = count;
@@ -281,7 +454,11 @@ bool Trainer::run(const std::atomic<bool>* stop) {
   columns.push_back("wall_time_s");
   columns.push_back("env_steps_per_s");
   columns.push_back("agent_steps_per_s");
-  MetricsLog log(out_dir_, columns, resume_, start_update_);
+  const bool root = comm_->rank() == 0;
+  std::unique_ptr<MetricsLog> log;
+  if (root)
+    log =
+        std::make_unique<MetricsLog>(out_dir_, columns, resume_, start_update_);
 
   UpdateStats acc;
   acc.env_metrics.assign(names.size(), 0.0);
@@ -291,11 +468,7 @@ bool Trainer::run(const std::atomic<bool>* stop) {
   int64_t update = start_update_;
   bool stopped = false;
   while (update < updates) {
-    if (stop != nullptr && stop->load()) {
-      stopped = true;
-      break;
-    }
-    UpdateStats st = train_update(update);
+    UpdateStats st = train_update(update, stop != nullptr && stop->load());
     ++update;
     env_steps_ += static_cast<int64_t>(st.env_steps);
     acc.episodes += st.episodes;
@@ -311,7 +484,7 @@ bool Trainer::run(const std::atomic<bool>* stop) {
     for (size_t j = 0; j < names.size(); ++j)
       acc.env_metrics[j] += st.env_metrics[j];
     ++acc_updates;
-    if (update % log_every == 0 || update == updates) {
+    if (root && (update % log_every == 0 || update == updates)) {
       const auto now = std::chrono::steady_clock::now();
       const double secs =
           std::chrono::duration<double>(now - interval_start).count();
@@ -334,7 +507,7 @@ bool Trainer::run(const std::atomic<bool>* stop) {
       row.push_back(wall);
       row.push_back(acc.env_steps / secs);
       row.push_back(acc.agent_steps / secs);
-      log.write(row);
+      log->write(row);
       if (progress_) {
         std::fprintf(stderr,
                      "[train] update %lld/%lld  env_steps %lld  success %.3f  "
@@ -351,8 +524,16 @@ bool Trainer::run(const std::atomic<bool>* stop) {
       acc_updates = 0;
       interval_start = std::chrono::steady_clock::now();
     }
-    if (update % ckpt_every == 0 || update == updates) save(update);
+    if (root && (update % ckpt_every == 0 || update == updates)) save(update);
+    if (st.stop && update < updates) {
+      stopped = true;
+      break;
+    }
   }
+  // Every rank has received the last update's data before any leaves.
+  comm_->barrier();
+  comm_->finish();
+  if (!root) return !stopped;
   if (stopped) {
     if (progress_)
       std::fprintf(stderr, "[train] stopped; resume with --resume\n");

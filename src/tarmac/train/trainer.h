@@ -6,7 +6,10 @@
 // uninterrupted one exactly. The batch is cut into `train.shards` fixed slices
 // whose gradients are computed separately and summed in slice order;
 // `train.threads` only decides how many slices run at once, so results do not
-// depend on it.
+// depend on it. Distributed, each rank computes a contiguous block of the
+// slices; every rank gathers every slice's sums and gradients (one flat bucket
+// per update) and adds them in slice order, so that a run gives the same
+// numbers whatever the number of ranks. Rank 0 alone writes the run directory.
 #ifndef TARMAC_TRAIN_TRAINER_H_
 #define TARMAC_TRAIN_TRAINER_H_
 
@@ -19,6 +22,7 @@
 #include "tarmac/envs/env.h"
 #include "tarmac/models/policy.h"
 #include "tarmac/train/config.h"
+#include "tarmac/train/distributed.h"
 #include "tarmac/train/metrics_log.h"
 
 namespace tarmac {
@@ -29,7 +33,18 @@ struct UpdateStats {
   double entropy = 0, policy_loss = 0, value_loss = 0, grad_norm = 0;
   double agent_steps = 0, env_steps = 0;
   std::vector<double>
-      env_metrics;  // sums over episodes, in episode_metric_names() order
+      env_metrics;    // sums over episodes, in episode_metric_names() order
+  bool stop = false;  // some rank asked to stop after this update
+};
+
+// How one process takes part in a run.
+struct RunOptions {
+  // Continue from out_dir/checkpoint.pt and the config stored in it (only rank
+  // 0 reads it; the other ranks receive everything from rank 0).
+  bool resume = false;
+  bool progress = true;  // a line per log interval on stderr (rank 0 only)
+  int threads = 0;       // shard workers of this process; 0: train.threads
+  std::shared_ptr<Communicator> comm;  // the ranks; null: this process alone
 };
 
 class Trainer {
@@ -41,25 +56,56 @@ class Trainer {
   Trainer(const Config& config, const std::string& out_dir, bool resume,
           bool progress = true);
 
+  // Prepares this process's part of a run. Rank 0 behaves as above and sends
+  // the config, position and weights to the other ranks, which take them
+  // instead of a checkpoint; a rank given a config of its own (not resuming)
+  // must have the same as rank 0's but for train.threads. Throws InputError
+  // for a bad config or split, PeerLostError when a rank is lost.
+  Trainer(const Config& config, const std::string& out_dir,
+          const RunOptions& options);
+
+  // Throws InputError unless train.num_envs splits into train.shards equal
+  // slices and the slices split evenly over `world_size` ranks.
+  static void check_split(const Config& config, int world_size);
+
   // Trains until train.updates updates are done, then runs the final evaluation
-  // if configured. When `stop` becomes true the current update finishes and
-  // training returns false; the last checkpoint (always on a log boundary) is
-  // where --resume continues. Returns true when training completed.
+  // if configured (rank 0 only; the other ranks return once training is done).
+  // When `stop` becomes true on any rank, every rank finishes the current
+  // update and training returns false; the last checkpoint (always on a log
+  // boundary) is where --resume continues. Returns true when training
+  // completed.
   bool run(const std::atomic<bool>* stop = nullptr);
 
   // One update on the episodes of update number `update` (exposed for tests and
-  // benchmarks).
-  UpdateStats train_update(int64_t update);
+  // benchmarks); every rank must call it with the same `update`.
+  // `stop_requested` is this rank's wish to stop after it, returned agreed by
+  // all ranks in UpdateStats::stop.
+  UpdateStats train_update(int64_t update, bool stop_requested = false);
 
   // Entropy coefficient at `update`: train.entropy_coef, annealed linearly to
   // train.entropy_coef_final over the run when that is set.
   double entropy_coef(int64_t update) const;
+
+  // Length of one slice's row in each exchange of an update: its float64 sums
+  // and episode statistics, and its float32 gradient bucket (flattened
+  // gradients, then losses).
+  int64_t sums_row_size() const;
+  int64_t bucket_row_size() const;
 
   Policy& policy() { return policy_; }
   const Config& config() const { return config_; }
 
  private:
   void save(int64_t update);
+
+  // Builds this rank's shards, the policy and the optimizer from config_.
+  void build();
+  // Rank 0: reads or starts the run and prepares out_dir_. Returns the
+  // checkpoint bytes the other ranks start from (empty when alone).
+  std::string start_root(int threads);
+  // Other ranks: takes config, position and weights from rank 0's `state`;
+  // `own` is this rank's config, compared with rank 0's unless resuming.
+  void start_peer(const std::string& state, const Config& own, int threads);
 
   // A fixed slice of the batch: its environments, and what its rollout left for
   // the backward pass.
@@ -68,22 +114,22 @@ class Trainer {
     int env_offset =
         0;  // global index of its first environment (seeds depend on it)
     torch::Tensor log_prob, entropy, value, advantage, ret, alive;
-    double count = 0, adv_sum = 0, adv_sq_sum = 0;
-    std::vector<torch::Tensor> grads;
-    UpdateStats stats;
   };
-  // Rollout, returns and critic of shard `index` for update `update`.
-  void shard_forward(int index, int64_t update);
-  // Loss of shard `index` with batch-wide normalisers, and its parameter
-  // gradients.
+  // Rollout, returns and critic of local shard `index` for update `update`;
+  // writes its sums and episode statistics into row `index` of `sums`.
+  void shard_forward(int index, int64_t update, torch::Tensor& sums);
+  // Loss of local shard `index` with batch-wide normalisers; writes its
+  // flattened parameter gradients and losses into row `index` of `grads`.
   void shard_backward(int index, double count, double adv_mean, double adv_std,
-                      double entropy_coef);
+                      double entropy_coef, torch::Tensor& grads);
 
   Config config_;
   std::string out_dir_;
   bool progress_;
-  std::vector<Shard> shards_;
+  std::shared_ptr<Communicator> comm_;
+  std::vector<Shard> shards_;  // this rank's, in global order
   std::vector<torch::Tensor> params_;
+  int64_t param_count_ = 0;  // elements of all parameters: the bucket size
   Policy policy_{nullptr};
   std::unique_ptr<torch::optim::RMSprop> optimizer_;
   int64_t start_update_ = 0;

@@ -1,5 +1,7 @@
 #include "tarmac/viz/font.h"
 
+#include <sstream>
+
 namespace tarmac::viz {
 namespace {
 
@@ -139,6 +141,24 @@ int text_width(const std::string& text, int scale) {
 }
 
 int text_height(int scale) { return kGlyphHeight * scale; }
+
+std::vector<std::string> wrap_text(const std::string& text, int width,
+                                   int scale) {
+  std::vector<std::string> lines;
+  std::istringstream words(text);
+  std::string word, line;
+  while (words >> word) {
+    const std::string candidate = line.empty() ? word : line + " " + word;
+    if (!line.empty() && text_width(candidate, scale) > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = candidate;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
 
 void draw_text(Image& image, int x, int y, const std::string& text, Color color,
                int scale) {

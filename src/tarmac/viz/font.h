@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "tarmac/viz/image.h"
 
@@ -26,6 +27,11 @@ int text_width(const std::string& text, int scale);
 
 // Height in pixels of a line of text at `scale`, descenders included.
 int text_height(int scale);
+
+// `text` broken at spaces into lines at most `width` pixels wide at `scale`
+// (a single word wider than that gets a line of its own).
+std::vector<std::string> wrap_text(const std::string& text, int width,
+                                   int scale);
 
 // Draws `text` with its top-left corner at (x, y), each font pixel a
 // `scale` x `scale` square of `color` (blended, so alpha is honoured).

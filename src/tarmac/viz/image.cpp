@@ -293,6 +293,52 @@ void Image::draw_arrow(double x0, double y0, double x1, double y1, double width,
                color);
 }
 
+void Image::draw_polyline_arrow(const std::vector<Point>& points, double width,
+                                double head_length, double head_width,
+                                Color color) {
+  if (points.size() < 2) return;
+  double total = 0;
+  for (size_t i = 1; i < points.size(); ++i) {
+    total += std::hypot(points[i].x - points[i - 1].x,
+                        points[i].y - points[i - 1].y);
+  }
+  if (total == 0) return;
+  head_length = std::min(head_length, total);
+  // Walk back from the tip to the head's base; the shaft stops there so that
+  // its round end does not poke out of the head's sides.
+  std::vector<Point> shaft(points.begin(), points.end());
+  double left = head_length;
+  Point base = shaft.back();
+  while (shaft.size() >= 2) {
+    const Point b = shaft.back(), a = shaft[shaft.size() - 2];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (len >= left) {
+      const double f = len > 0 ? left / len : 0;
+      base = {b.x + (a.x - b.x) * f, b.y + (a.y - b.y) * f};
+      shaft.back() = base;
+      break;
+    }
+    left -= len;
+    shaft.pop_back();
+    base = shaft.back();
+  }
+  const Point tip = points.back();
+  const double dx = tip.x - base.x, dy = tip.y - base.y;
+  const double len = std::hypot(dx, dy);
+  std::vector<std::vector<Point>> shapes;
+  if (len > 0) {
+    const double nx = -dy / len * head_width / 2,
+                 ny = dx / len * head_width / 2;
+    shapes.push_back(
+        {{base.x + nx, base.y + ny}, tip, {base.x - nx, base.y - ny}});
+  }
+  for (size_t i = 0; i + 1 < shaft.size(); ++i) {
+    shapes.push_back(circle_polygon(shaft[i].x, shaft[i].y, width / 2));
+    shapes.push_back(segment_quad(shaft[i], shaft[i + 1], width, 0));
+  }
+  fill_shapes(shapes, color);
+}
+
 void Image::write_png(const std::string& path) const {
   FILE* file = std::fopen(path.c_str(), "wb");
   if (file == nullptr) {

@@ -87,6 +87,13 @@ class Image {
   // arrows), drawn as one shape.
   void draw_arrow(double x0, double y0, double x1, double y1, double width,
                   Color color);
+  // An arrow along the polyline `points` (e.g. a sampled curve) with its tip
+  // at the last point: a shaft `width` thick with round joins and a
+  // triangular head `head_length` long and `head_width` wide (shortened to the
+  // polyline's length), drawn as one shape so that translucent arrows blend
+  // once.
+  void draw_polyline_arrow(const std::vector<Point>& points, double width,
+                           double head_length, double head_width, Color color);
 
   // Writes the image as an 8-bit RGBA PNG; throws tarmac::InputError naming
   // `path` when the file cannot be created or written.

@@ -1,0 +1,70 @@
+// `tarmac analyze REPLAY_DIR --figure NAME --out DIR`: the paper's
+// interpretation figures (Figure 4) from a directory of replays, as PNG plus
+// JSON.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli/commands.h"
+#include "tarmac/eval/interpret.h"
+#include "tarmac/eval/interpret_output.h"
+#include "tarmac/eval/replay.h"
+
+namespace tarmac::cli {
+
+void add_analyze_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "analyze",
+      "Interpretation figures from replays: brake_heatmap (paper Fig. 4a), "
+      "attention_heatmap (4b), active_vs_attended (4c), all");
+  auto dir = std::make_shared<std::string>();
+  auto figure = std::make_shared<std::string>("all");
+  auto out = std::make_shared<std::string>();
+  auto options = std::make_shared<InterpretOptions>();
+  cmd->add_option("replay_dir", *dir,
+                  "directory of episode_XXXX.jsonl (from `tarmac replay`)")
+      ->required();
+  cmd->add_option("--figure", *figure,
+                  "brake_heatmap | attention_heatmap | active_vs_attended | "
+                  "all")
+      ->capture_default_str();
+  cmd->add_option("--out", *out, "directory for NAME.png and NAME.json")
+      ->required();
+  cmd->add_option("--round", options->round,
+                  "communication round analysed, from 0 (-1: the last)")
+      ->check(CLI::Range(-1, 64))
+      ->capture_default_str();
+  cmd->add_option("--threshold", options->threshold,
+                  "attention weight above which an agent counts as attended")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--max-shift", options->max_shift,
+                  "largest time shift of the rank correlation")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  cmd->callback([=] {
+    check_interpretation_figure(*figure);
+    Interpretation data(*options);
+    for (const std::string& path : list_replay_files(*dir)) {
+      data.add(read_replay_file(path), path);
+    }
+    for (const std::string& path : write_interpretation(data, *figure, *out)) {
+      std::fprintf(stderr, "[analyze] wrote %s\n", path.c_str());
+    }
+    if (data.round() >= 0) {
+      std::printf("episodes %d  spearman", data.episodes());
+      for (int k = 0; k <= options->max_shift; ++k) {
+        const double rho = data.shifted_spearman(k);
+        if (std::isfinite(rho)) {
+          std::printf("  shift%d %.3f", k, rho);
+        } else {
+          std::printf("  shift%d n/a", k);
+        }
+      }
+      std::printf("\n");
+    }
+  });
+}
+
+}  // namespace tarmac::cli

@@ -1,0 +1,38 @@
+// `tarmac analyze`: writes each interpretation figure (paper Figure 4) as a
+// PNG plus the numbers behind it as JSON.
+#ifndef TARMAC_EVAL_INTERPRET_OUTPUT_H_
+#define TARMAC_EVAL_INTERPRET_OUTPUT_H_
+
+#include <string>
+#include <vector>
+
+#include "tarmac/eval/interpret.h"
+
+namespace tarmac {
+
+// Figure names: brake_heatmap (4a), attention_heatmap (4b),
+// active_vs_attended (4c).
+std::vector<std::string> interpretation_figure_names();
+
+// Throws InputError naming the known figures unless `name` is one of them or
+// "all".
+void check_interpretation_figure(const std::string& name);
+
+// The numbers behind figure `name` as one JSON object: per-cell means and
+// counts for the heatmaps; per-step mean curves, and the Spearman values at
+// every shift (pooled and between mean curves, with the paper's values) for
+// active_vs_attended.
+std::string interpretation_json(const Interpretation& data,
+                                const std::string& name);
+
+// Writes OUT_DIR/NAME.png and OUT_DIR/NAME.json for figure `name`, or for
+// every figure with "all" (active_vs_attended adds
+// active_vs_attended_shift.png); creates OUT_DIR. Returns the paths written.
+// Throws InputError for an unknown figure or replays that lack what it needs.
+std::vector<std::string> write_interpretation(const Interpretation& data,
+                                              const std::string& name,
+                                              const std::string& out_dir);
+
+}  // namespace tarmac
+
+#endif  // TARMAC_EVAL_INTERPRET_OUTPUT_H_

@@ -1,0 +1,16 @@
+#include "tarmac/eval/replay_env.h"
+
+#include "tarmac/util/params.h"
+
+namespace tarmac {
+
+std::unique_ptr<ReplayEnvAdapter> make_replay_env_adapter(
+    const std::string& env_name) {
+  if (env_name == "traffic_junction") {
+    return make_traffic_junction_replay_adapter();
+  }
+  throw InputError("replays are not supported for environment '" + env_name +
+                   "' (supported: traffic_junction)");
+}
+
+}  // namespace tarmac

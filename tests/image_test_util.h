@@ -1,0 +1,20 @@
+// Pixel counting shared by the image and replay-rendering tests.
+#ifndef TARMAC_TESTS_IMAGE_TEST_UTIL_H_
+#define TARMAC_TESTS_IMAGE_TEST_UTIL_H_
+
+#include "tarmac/viz/image.h"
+
+namespace tarmac::testing_util {
+
+// Pixels of `image` exactly equal to `color`.
+inline int CountColor(const viz::Image& image, viz::Color color) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) n += image.pixel(x, y) == color;
+  }
+  return n;
+}
+
+}  // namespace tarmac::testing_util
+
+#endif  // TARMAC_TESTS_IMAGE_TEST_UTIL_H_
