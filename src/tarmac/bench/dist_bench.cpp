@@ -54,8 +54,11 @@ void time_exchange(int64_t sums_size, int64_t bucket_size, int reps,
         comm.all_gather(sums);
         comm.all_gather(bucket);
       };
-      exchange();  // warm-up: the first transfers set up Gloo's buffers
-      comm.all_reduce_sum(flat);
+      // Warm-up: the first transfers set up Gloo's buffers and pairs.
+      for (int i = 0; i < 3; ++i) {
+        exchange();
+        comm.all_reduce_sum(flat);
+      }
       comm.barrier();
       auto start = Clock::now();
       for (int i = 0; i < reps; ++i) exchange();
@@ -118,7 +121,7 @@ DistBenchResult run_dist_bench(bool quick, const std::string& cli_path,
                   /*progress=*/false);
     result.bucket_floats = probe.bucket_row_size();
     time_exchange(probe.sums_row_size(), probe.bucket_row_size(),
-                  quick ? 5 : 50, &result);
+                  quick ? 20 : 100, &result);
   }
   std::fprintf(stderr,
                "[bench] %s exchange between 2 ranks: %.2f ms per update "

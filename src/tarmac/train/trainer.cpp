@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -47,14 +48,22 @@ enum SumColumn {
   kEnvMetrics
 };
 
-// A hash of the bits of `params` that a double holds exactly (52 bits).
+// A hash of the bits of `params` (FNV-1a) that a double holds exactly (52
+// bits).
 double weights_fingerprint(const std::vector<torch::Tensor>& params) {
-  uint64_t hash = 1469598103934665603ull;  // FNV-1a
+  uint64_t hash = 1469598103934665603ull;
   for (const auto& p : params) {
     const torch::Tensor t = p.detach().contiguous();
-    const auto* bytes = static_cast<const uint8_t*>(t.data_ptr());
-    for (size_t i = 0; i < t.nbytes(); ++i) {
-      hash = (hash ^ bytes[i]) * 1099511628211ull;
+    // Eight bytes at a time: it runs on every rank in every update.
+    const auto* bytes = static_cast<const char*>(t.data_ptr());
+    const size_t words = t.nbytes() / 8;
+    for (size_t i = 0; i < words; ++i) {
+      uint64_t word;
+      std::memcpy(&word, bytes + 8 * i, 8);
+      hash = (hash ^ word) * 1099511628211ull;
+    }
+    for (size_t i = 8 * words; i < t.nbytes(); ++i) {
+      hash = (hash ^ static_cast<uint8_t>(bytes[i])) * 1099511628211ull;
     }
   }
   return static_cast<double>(hash & ((1ull << 52) - 1));
@@ -394,6 +403,9 @@ UpdateStats Trainer::train_update(int64_t update, bool stop_requested) {
   const double max_norm = config_.get_double("train.max_grad_norm");
   if (max_norm > 0)
     grad_norm = torch::nn::utils::clip_grad_norm_(params_, max_norm);
+  const double lr = learning_rate(update);
+  for (auto& group : optimizer_->param_groups())
+    static_cast<torch::optim::RMSpropOptions&>(group.options()).lr(lr);
   optimizer_->step();
 
   UpdateStats st;
@@ -418,14 +430,30 @@ UpdateStats Trainer::train_update(int64_t update, bool stop_requested) {
   return st;
 }
 
-double Trainer::entropy_coef(int64_t update) const {
-  const double start = config_.get_double("train.entropy_coef");
-  const double final_coef = config_.get_double("train.entropy_coef_final");
-  const int64_t updates = config_.get_int("train.updates");
-  if (final_coef < 0 || updates <= 1) return start;
+namespace {
+
+// Linear interpolation from `start` at update 0 to `final_value` at the last
+// update; a negative `final_value` means constant.
+double linear_schedule(double start, double final_value, int64_t update,
+                       int64_t updates) {
+  if (final_value < 0 || updates <= 1) return start;
   const double progress =
       static_cast<double>(update) / static_cast<double>(updates - 1);
-  return start + (final_coef - start) * std::min(1.0, progress);
+  return start + (final_value - start) * std::min(1.0, progress);
+}
+
+}  // namespace
+
+double Trainer::entropy_coef(int64_t update) const {
+  return linear_schedule(config_.get_double("train.entropy_coef"),
+                         config_.get_double("train.entropy_coef_final"),
+                         update, config_.get_int("train.updates"));
+}
+
+double Trainer::learning_rate(int64_t update) const {
+  return linear_schedule(config_.get_double("train.lr"),
+                         config_.get_double("train.lr_final"), update,
+                         config_.get_int("train.updates"));
 }
 
 void Trainer::save(int64_t update) {

@@ -86,6 +86,10 @@ class Trainer {
   // train.entropy_coef_final over the run when that is set.
   double entropy_coef(int64_t update) const;
 
+  // Learning rate at `update`: train.lr, annealed linearly to train.lr_final
+  // over the run when that is set.
+  double learning_rate(int64_t update) const;
+
   // Length of one slice's row in each exchange of an update: its float64 sums
   // and episode statistics, and its float32 gradient bucket (flattened
   // gradients, then losses).
