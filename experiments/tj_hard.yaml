@@ -2,7 +2,9 @@
 # about 1 hour per run per core). tarmac2 first: it is the headline number and the shipped model.
 # Run from the repository root:  ./build/tarmac sweep --spec experiments/tj_hard.yaml
 out: runs/tj_hard
-jobs: 1
+jobs: 2
+# One seed of every method before the next seed, so that a partial sweep already compares them.
+order: seeds
 seeds: [1, 2, 3]
 runs:
   - name: tarmac2

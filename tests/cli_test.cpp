@@ -264,6 +264,37 @@ TEST(Cli, SweepRunsSkipsAndResumes) {
   EXPECT_TRUE(std::filesystem::exists(out + "/tiny/seed_1/final_eval.json"));
 }
 
+TEST(Cli, SweepOrderBySeedsRunsEveryConfigOfASeedFirst) {
+  testing_util::ScratchDir scratch;
+  const std::string out = scratch.Sub("sweep");
+  const std::string spec = scratch.Sub("spec.yaml");
+  testing_util::WriteFile(
+      spec, "out: " + out +
+                "\njobs: 1\norder: seeds\nseeds: [1, 2]\nruns:\n"
+                "  - name: a\n    config: configs/test/tiny.yaml\n"
+                "    overrides: [eval.episodes=2, train.updates=1]\n"
+                "  - name: b\n    config: configs/test/tiny.yaml\n"
+                "    overrides: [eval.episodes=2, train.updates=1]\n");
+  const testing_util::CommandResult r =
+      testing_util::RunCli("sweep --spec '" + spec + "'", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const size_t a2 = r.err.find("a/seed_2: starting");
+  const size_t b1 = r.err.find("b/seed_1: starting");
+  ASSERT_NE(a2, std::string::npos) << r.err;
+  ASSERT_NE(b1, std::string::npos) << r.err;
+  EXPECT_LT(b1, a2) << r.err;
+}
+
+TEST(Cli, SweepRejectsBadOrder) {
+  testing_util::ScratchDir scratch;
+  const std::string spec = scratch.Sub("spec.yaml");
+  testing_util::WriteFile(spec, "out: x\nseeds: [1]\nruns: []\norder: random\n");
+  const testing_util::CommandResult r =
+      testing_util::RunCli("sweep --spec '" + spec + "'", scratch);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("random"), std::string::npos) << r.err;
+}
+
 TEST(Cli, SweepRejectsUnknownSpecKey) {
   testing_util::ScratchDir scratch;
   const std::string spec = scratch.Sub("spec.yaml");

@@ -7,20 +7,12 @@
 #include <cmath>
 
 #include "tarmac/util/params.h"
+#include "torch_test_util.h"
 
 namespace tarmac {
 namespace {
 
-// Sets every parameter of `m` named like `name_fragment` to the given values
-// (by shape).
-void set_linear(torch::nn::Module& m, const std::string& prefix,
-                torch::Tensor weight, torch::Tensor bias) {
-  torch::NoGradGuard g;
-  for (auto& p : m.named_parameters()) {
-    if (p.key() == prefix + ".weight") p.value().copy_(weight);
-    if (p.key() == prefix + ".bias") p.value().copy_(bias);
-  }
-}
+using testing_util::set_linear;
 
 TEST(TarmacComm, HandComputedAttention) {
   // hidden 2, d_k 1, d_v 1: k = h0, q = h1, v = h0 + h1.

@@ -16,6 +16,7 @@
 #include "replay_test_util.h"
 #include "tarmac/viz/agent_glyphs.h"
 #include "tarmac/viz/colormap.h"
+#include "tarmac/viz/font.h"
 #include "tarmac/viz/gif.h"
 #include "tarmac/viz/heatmap.h"
 #include "tarmac/viz/replay_frame.h"
@@ -61,8 +62,12 @@ TEST(RenderFrame, SizeFollowsTheCellSizeAndIsTheSameForEveryFrame) {
   FrameOptions options;
   options.cell = 40;
   const ReplayRenderer renderer(r, options);
-  // Margin 16, 7 cells of 40, gap 24, legend 372, margin 16.
-  EXPECT_EQ(renderer.width(), 16 + 7 * 40 + 24 + 372 + 16);
+  // Margin 16, 7 cells of 40, gap 24, legend 372, margin 16, or wider for
+  // the title line (scale 2) and its margins.
+  const std::string title =
+      "traffic_junction easy   tarmac 1 round   episode 0, seed 3";
+  EXPECT_EQ(renderer.width(), std::max(16 + 7 * 40 + 24 + 372 + 16,
+                                       2 * 16 + text_width(title, 2)));
   EXPECT_GE(renderer.height(), renderer.grid().y0 + 7 * 40 + 16);
   ASSERT_EQ(renderer.frame_count(), 2);
   for (int k = 0; k < 2; ++k) {
@@ -72,6 +77,7 @@ TEST(RenderFrame, SizeFollowsTheCellSizeAndIsTheSameForEveryFrame) {
   }
   options.cell = 0;  // default: 720 / 7 clamped to 64
   EXPECT_EQ(ReplayRenderer(r, options).grid().cell, 64);
+  EXPECT_EQ(ReplayRenderer(r, options).width(), 16 + 7 * 64 + 24 + 372 + 16);
 }
 
 TEST(RenderFrame, AttentionOfWeightOneIsAnOpaqueArrowFromSenderToReceiver) {
@@ -139,9 +145,13 @@ TEST(RenderFrame, RejectsMissingRoundsAndUnknownEnvironments) {
   options.round = 1;
   EXPECT_TRUE(testing_util::ThrowsInputError(
       [&] { ReplayRenderer(r, options); }, "communication round"));
+  // A Traffic Junction scene is not a SHAPES one.
   r.header.env_name = "shapes";
   EXPECT_TRUE(testing_util::ThrowsInputError(
-      [&] { ReplayRenderer(r, FrameOptions{}); }, "'shapes'"));
+      [&] { ReplayRenderer(r, FrameOptions{}); }, "shapes replay scene"));
+  r.header.env_name = "no_such_env";
+  EXPECT_TRUE(testing_util::ThrowsInputError(
+      [&] { ReplayRenderer(r, FrameOptions{}); }, "'no_such_env'"));
 }
 
 TEST(Gif, PaletteIsFixedAndNearest) {

@@ -1,15 +1,19 @@
 // `tarmac analyze REPLAY_DIR --figure NAME --out DIR`: the paper's
-// interpretation figures (Figure 4) from a directory of replays, as PNG plus
-// JSON.
+// interpretation figures (Figure 4, Traffic Junction; Figure 2, SHAPES) from a
+// directory of replays, as PNG plus JSON.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "cli/commands.h"
 #include "tarmac/eval/interpret.h"
 #include "tarmac/eval/interpret_output.h"
+#include "tarmac/eval/interpret_strip.h"
 #include "tarmac/eval/replay.h"
+#include "tarmac/util/file_io.h"
+#include "tarmac/util/params.h"
 
 namespace tarmac::cli {
 
@@ -17,7 +21,8 @@ void add_analyze_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "analyze",
       "Interpretation figures from replays: brake_heatmap (paper Fig. 4a), "
-      "attention_heatmap (4b), active_vs_attended (4c), all");
+      "attention_heatmap (4b), active_vs_attended (4c), all (Traffic "
+      "Junction); shapes_strip (Fig. 2, SHAPES)");
   auto dir = std::make_shared<std::string>();
   auto figure = std::make_shared<std::string>("all");
   auto out = std::make_shared<std::string>();
@@ -27,7 +32,7 @@ void add_analyze_command(CLI::App& app) {
       ->required();
   cmd->add_option("--figure", *figure,
                   "brake_heatmap | attention_heatmap | active_vs_attended | "
-                  "all")
+                  "all | shapes_strip")
       ->capture_default_str();
   cmd->add_option("--out", *out, "directory for NAME.png and NAME.json")
       ->required();
@@ -43,7 +48,46 @@ void add_analyze_command(CLI::App& app) {
                   "largest time shift of the rank correlation")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  auto strip = std::make_shared<StripOptions>();
+  auto strip_agents = std::make_shared<int>(4);
+  cmd->add_option("--strip-frames", strip->frames,
+                  "shapes_strip: panels, at evenly spaced steps")
+      ->check(CLI::Range(1, 30))
+      ->capture_default_str();
+  cmd->add_option("--strip-agents", *strip_agents,
+                  "shapes_strip: draw the first (successful if any) episode "
+                  "with this many agents")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   cmd->callback([=] {
+    if (*figure == kShapesStripFigure) {
+      std::vector<Replay> replays;
+      std::vector<std::string> paths = list_replay_files(*dir);
+      for (const std::string& path : paths) {
+        replays.push_back(read_replay_file(path));
+      }
+      const int k = pick_strip_episode(replays, *strip_agents);
+      strip->round = options->round;
+      strip->threshold = options->threshold;
+      std::error_code ec;
+      std::filesystem::create_directories(*out, ec);
+      if (ec) throw InputError("cannot create directory '" + *out + "'");
+      const std::string base =
+          (std::filesystem::path(*out) / kShapesStripFigure).string();
+      nlohmann::json numbers = shapes_strip_json(replays[k], *strip);
+      numbers["replay"] = paths[k];
+      render_shapes_strip(replays[k], *strip).write_png(base + ".png");
+      write_text_file(base + ".json", numbers.dump(1) + "\n");
+      std::fprintf(stderr, "[analyze] wrote %s.png and %s.json\n", base.c_str(),
+                   base.c_str());
+      std::printf("shapes_strip episode %d (%s) steps",
+                  replays[k].header.episode, paths[k].c_str());
+      for (const auto& panel : numbers["panels"]) {
+        std::printf(" %d", panel["t"].get<int>());
+      }
+      std::printf("\n");
+      return;
+    }
     check_interpretation_figure(*figure);
     Interpretation data(*options);
     for (const std::string& path : list_replay_files(*dir)) {

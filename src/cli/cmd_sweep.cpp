@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -28,6 +29,7 @@ void on_sweep_signal(int) { g_interrupted.store(true); }
 struct SweepRun {
   std::string dir;
   std::vector<std::string> args;  // arguments after `tarmac`
+  size_t seed_index = 0;          // position of its seed in `seeds`
 };
 
 std::vector<SweepRun> read_spec(const std::string& path, int* jobs) {
@@ -39,9 +41,10 @@ std::vector<SweepRun> read_spec(const std::string& path, int* jobs) {
   }
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
-    if (key != "out" && key != "seeds" && key != "runs" && key != "jobs") {
+    if (key != "out" && key != "seeds" && key != "runs" && key != "jobs" &&
+        key != "order") {
       throw InputError(path + ": unknown sweep key '" + key +
-                       "' (known: out seeds runs jobs)");
+                       "' (known: out seeds runs jobs order)");
     }
   }
   if (!root["out"] || !root["runs"] || !root["seeds"]) {
@@ -49,6 +52,14 @@ std::vector<SweepRun> read_spec(const std::string& path, int* jobs) {
   }
   *jobs = root["jobs"] ? root["jobs"].as<int>() : 2;
   if (*jobs < 1) throw InputError(path + ": 'jobs' must be >= 1");
+  const std::string order =
+      root["order"] ? root["order"].as<std::string>() : "configs";
+  if (order != "configs" && order != "seeds") {
+    throw InputError(path + ": 'order' must be 'configs' (every seed of a " +
+                     "config before the next config) or 'seeds' (every " +
+                     "config of a seed before the next seed), not '" + order +
+                     "'");
+  }
   const std::string out = root["out"].as<std::string>();
   std::vector<SweepRun> runs;
   for (const auto& run : root["runs"]) {
@@ -62,8 +73,10 @@ std::vector<SweepRun> read_spec(const std::string& path, int* jobs) {
       for (const auto& o : run["overrides"])
         overrides.push_back(o.as<std::string>());
     }
+    size_t seed_index = 0;
     for (const auto& s : root["seeds"]) {
       SweepRun r;
+      r.seed_index = seed_index++;
       r.dir = out + "/" + name + "/seed_" + s.as<std::string>();
       r.args = {"train", "--config", run["config"].as<std::string>(), "--out",
                 r.dir,   "--quiet",  "seed=" + s.as<std::string>()};
@@ -73,6 +86,12 @@ std::vector<SweepRun> read_spec(const std::string& path, int* jobs) {
       r.args.insert(r.args.end(), overrides.begin(), overrides.end());
       runs.push_back(r);
     }
+  }
+  if (order == "seeds") {
+    std::stable_sort(runs.begin(), runs.end(),
+                     [](const SweepRun& a, const SweepRun& b) {
+                       return a.seed_index < b.seed_index;
+                     });
   }
   return runs;
 }
@@ -85,7 +104,8 @@ void add_sweep_command(CLI::App& app) {
   auto spec = std::make_shared<std::string>();
   cmd->add_option(
          "--spec", *spec,
-         "sweep spec (YAML: out, seeds, runs[name, config, overrides], jobs)")
+         "sweep spec (YAML: out, seeds, runs[name, config, overrides], jobs, "
+         "order: configs|seeds)")
       ->required();
   cmd->callback([=] {
     int jobs = 2;
@@ -107,6 +127,7 @@ void add_sweep_command(CLI::App& app) {
         std::vector<std::string> args = r.args;
         if (std::filesystem::exists(r.dir + "/checkpoint.pt")) {
           args = {"train", "--out", r.dir, "--resume", "--quiet"};
+          if (jobs > 1) args.insert(args.end(), {"--threads", "1"});
           std::fprintf(stderr, "[sweep] %s: resuming\n", r.dir.c_str());
         } else {
           args.push_back(

@@ -32,6 +32,9 @@ void add_render_command(CLI::App& app);
 // `tarmac analyze REPLAY_DIR --figure NAME --out DIR`: paper Figure 4.
 void add_analyze_command(CLI::App& app);
 
+// `tarmac shapes-image --seed S --size 50 --out F.png`: one SHAPES image.
+void add_shapes_image_command(CLI::App& app);
+
 }  // namespace tarmac::cli
 
 #endif  // TARMAC_CLI_COMMANDS_H_

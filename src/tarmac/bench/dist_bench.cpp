@@ -132,7 +132,9 @@ DistBenchResult run_dist_bench(bool quick, const std::string& cli_path,
   if (cli_path.empty()) return result;
 
   Config run = config;
-  const int updates = quick ? 3 : 9;
+  // Long enough that the drift of the machine and the first updates average
+  // out (docs/distributed.md).
+  const int updates = quick ? 4 : 30;
   run.apply_overrides({"train.updates=" + std::to_string(updates),
                        "train.log_interval=1",
                        "train.checkpoint_interval=" + std::to_string(updates),

@@ -50,7 +50,10 @@ class BatchedEnv {
 
   // Applies `actions` (E*N_max ints, one per agent slot; entries of inactive
   // agents and of finished environments are ignored) and advances every
-  // unfinished environment by one step.
+  // unfinished environment by one step; finished environments are left
+  // untouched. An action outside 0 .. num_actions - 1 of an agent that acts
+  // throws std::out_of_range before any environment has changed. After the
+  // step, the reward of a slot that is not alive is 0.
   virtual void step(const int32_t* actions) = 0;
 
   // Curriculum hook: called by the trainer at the start of each epoch (default:

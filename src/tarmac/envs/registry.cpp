@@ -2,6 +2,8 @@
 
 #include <map>
 
+#include "tarmac/envs/predator_prey.h"
+#include "tarmac/envs/shapes.h"
 #include "tarmac/envs/traffic_junction.h"
 
 namespace tarmac {
@@ -13,7 +15,9 @@ namespace {
 std::map<std::string, EnvRegistration>& registry() {
   static std::map<std::string, EnvRegistration> r = [] {
     std::map<std::string, EnvRegistration> m;
-    for (auto reg : {traffic_junction_registration()}) m[reg.name] = reg;
+    for (auto reg : {traffic_junction_registration(), shapes_registration(),
+                     predator_prey_registration()})
+      m[reg.name] = reg;
     return m;
   }();
   return r;

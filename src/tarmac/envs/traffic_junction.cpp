@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tarmac/envs/action_check.h"
+
 namespace tarmac {
 namespace {
 
@@ -250,6 +252,7 @@ void TrafficJunctionEnv::reset(int e, uint64_t seed) {
 }
 
 void TrafficJunctionEnv::step(const int32_t* actions) {
+  check_actions(spec_, alive_.data(), done_.data(), actions, spec_.max_agents);
   const int n = spec_.max_agents;
   const int num_entries = layout_.num_entries();
   for (int e = 0; e < spec_.num_envs; ++e) {
@@ -263,12 +266,6 @@ void TrafficJunctionEnv::step(const int32_t* actions) {
       const size_t s = base + i;
       if (!alive_[s]) continue;
       const int32_t a = actions[s];
-      if (a != kGas && a != kBrake) {
-        throw std::out_of_range(
-            "traffic_junction: action " + std::to_string(a) + " of agent " +
-            std::to_string(i) + " in env " + std::to_string(e) +
-            " is not 0 (gas) or 1 (brake)");
-      }
       ++tau_[s];
       last_action_[s] = static_cast<uint8_t>(a);
       if (a != kGas) continue;

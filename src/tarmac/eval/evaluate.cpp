@@ -45,6 +45,7 @@ EvalResult evaluate(Policy& policy, const Config& config, int episodes,
   struct Batch {
     std::vector<double> metric_sums;
     double reward = 0, length = 0;
+    double gate_open = 0, agent_steps = 0;  // IC3Net gate, alive agent-steps
   };
   const int batches = (episodes + num_envs - 1) / num_envs;
   std::vector<Batch> out(batches);
@@ -71,15 +72,22 @@ EvalResult evaluate(Policy& policy, const Config& config, int episodes,
       res.reward += r.episode_reward[e];
       res.length += env->steps(e);
     }
+    for (size_t k = 0; k < r.gate.size(); ++k) {
+      res.gate_open += r.gate[k];
+      res.agent_steps += r.alive[k];
+    }
   });
   EvalResult result;
   result.episodes = std::max(0, episodes);
   std::vector<double> sums(names.size(), 0.0);
+  double gate_open = 0, agent_steps = 0;
   for (const Batch& b :
        out) {  // batch order, so the sums do not depend on the thread count
     for (size_t j = 0; j < sums.size(); ++j) sums[j] += b.metric_sums[j];
     result.mean_reward += b.reward;
     result.mean_episode_length += b.length;
+    gate_open += b.gate_open;
+    agent_steps += b.agent_steps;
   }
   if (result.episodes > 0) {
     result.mean_reward /= result.episodes;
@@ -88,6 +96,9 @@ EvalResult evaluate(Policy& policy, const Config& config, int episodes,
       result.env_metrics[names[j]] = sums[j] / result.episodes;
     auto it = result.env_metrics.find("success");
     if (it != result.env_metrics.end()) result.success_rate = it->second;
+    // Gated policies: the fraction of alive agent-steps that spoke.
+    if (policy->gated() && agent_steps > 0)
+      result.env_metrics["gate_open"] = gate_open / agent_steps;
   }
   return result;
 }

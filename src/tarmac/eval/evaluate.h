@@ -23,7 +23,9 @@ struct EvalResult {
   double mean_reward = 0;          // sum over agents and steps, per episode
   double mean_episode_length = 0;  // steps
   std::map<std::string, double>
-      env_metrics;  // mean of every per-episode metric of the env
+      env_metrics;  // mean of every per-episode metric of the env (plus
+                    // "gate_open", the fraction of alive agent-steps with an
+                    // open IC3Net gate, for gated policies)
 };
 
 // Seed of evaluation episode `index` under evaluation seed `seed` (environment

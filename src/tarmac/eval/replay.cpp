@@ -53,6 +53,7 @@ ordered_json agent_json(const ReplayAgent& a) {
   j["action"] = a.action;
   j["probs"] = rounded(a.probs);
   j["gate"] = a.gate ? ordered_json(round4(*a.gate)) : ordered_json(nullptr);
+  if (a.gate_open) j["gate_open"] = *a.gate_open;
   j["reward"] = round4(a.reward);
   if (!a.observation.is_null()) j["obs"] = a.observation;
   if (!a.goal.empty()) j["goal"] = a.goal;
@@ -151,6 +152,7 @@ ReplayAgent parse_agent(const Json& j, int num_actions) {
           "probs must have one entry per action");
   const Json& gate = j.at("gate");
   if (!gate.is_null()) a.gate = gate.get<double>();
+  if (j.contains("gate_open")) a.gate_open = j.at("gate_open").get<bool>();
   a.reward = j.at("reward").get<double>();
   if (j.contains("obs")) a.observation = j.at("obs");
   a.goal = j.value("goal", "");

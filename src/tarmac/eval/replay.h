@@ -53,6 +53,9 @@ struct ReplayAgent {
   std::vector<double> probs;   // pi(a | history) over all actions
   std::optional<double> gate;  // IC3Net communication gate, when the model has
                                // one
+  // The gate the agent sampled at this step (true: its message is sent), when
+  // the model has one; absent in replays written before it was recorded.
+  std::optional<bool> gate_open;
   double reward = 0;           // reward of this step's action
   nlohmann::json observation;  // environment-specific summary (null: none)
   std::string goal;            // short goal description ("" when none)

@@ -9,8 +9,10 @@ std::unique_ptr<ReplayEnvAdapter> make_replay_env_adapter(
   if (env_name == "traffic_junction") {
     return make_traffic_junction_replay_adapter();
   }
+  if (env_name == "shapes") return make_shapes_replay_adapter();
+  if (env_name == "predator_prey") return make_predator_prey_replay_adapter();
   throw InputError("replays are not supported for environment '" + env_name +
-                   "' (supported: traffic_junction)");
+                   "' (supported: traffic_junction, shapes, predator_prey)");
 }
 
 }  // namespace tarmac

@@ -27,6 +27,13 @@ class ReplayEnvAdapter {
   // Static map data for drawing (docs/replay_format.md lists it per
   // environment).
   virtual nlohmann::json scene(const BatchedEnv& env) const = 0;
+  // Map data of env e's current episode, called right after its reset, for
+  // environments whose map changes between episodes (SHAPES draws a new
+  // image); the default is scene(env).
+  virtual nlohmann::json episode_scene(const BatchedEnv& env, int e) const {
+    (void)e;
+    return scene(env);
+  }
   // Small summary of what alive agent i of env e observes (null for none).
   virtual nlohmann::json observation_summary(const BatchedEnv& env, int e,
                                              int i) const = 0;
@@ -44,6 +51,18 @@ std::unique_ptr<ReplayEnvAdapter> make_replay_env_adapter(
 // observation {"route", "route_pos"}; goal the route's turns ("S" straight,
 // else e.g. "RL": right, then left).
 std::unique_ptr<ReplayEnvAdapter> make_traffic_junction_replay_adapter();
+
+// The SHAPES adapter (actions up, down, left, right, stay; map = image pixels):
+// the episode scene holds the image ("image": one string per pixel row of
+// "rrggbb" hex triples), its cell grid and the goal of every agent slot;
+// observation {"on_goal"}; goal the goal text ("red", "blue square").
+std::unique_ptr<ReplayEnvAdapter> make_shapes_replay_adapter();
+
+// The Predator-Prey adapter (actions up, right, down, left, stay; map = the
+// dim x dim grid): the episode scene holds the predator count, vision, prey
+// slot flag and the prey cell; observation {"frozen"} for predators and
+// {"prey": true} for the prey slot; goal "" (predators) or "prey".
+std::unique_ptr<ReplayEnvAdapter> make_predator_prey_replay_adapter();
 
 }  // namespace tarmac
 

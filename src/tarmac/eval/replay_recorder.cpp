@@ -39,6 +39,12 @@ class BatchRecorder {
     const torch::Tensor probs = torch::softmax(out.logits, 2).contiguous();
     std::vector<torch::Tensor> weights;
     for (const auto& w : out.comm_weights) weights.push_back(w.contiguous());
+    // IC3Net gate: the probability of speaking; the sampled gate shows in
+    // the weights (a silent sender's column is zero).
+    const torch::Tensor gate_probs =
+        out.gate_logits.defined()
+            ? torch::softmax(out.gate_logits, 2).contiguous()
+            : torch::Tensor();
     for (int e = 0; e < s.num_envs; ++e) {
       if (slots_[e].done) continue;
       ReplayStep step;
@@ -55,6 +61,8 @@ class BatchRecorder {
         const float* p = probs.data_ptr<float>() + k * s.num_actions;
         a.probs.assign(p, p + s.num_actions);
         a.reward = env_.reward()[k];
+        if (gate_probs.defined())
+          a.gate = gate_probs.data_ptr<float>()[2 * k + 1];
       }
       for (const torch::Tensor& w : weights) {
         step.attention.push_back(attention_rows(w, e, step.attention_ids));
@@ -147,7 +155,8 @@ ReplayHeader make_header(const BatchedEnv& env, const ReplayEnvAdapter& adapter,
 
 int comm_weight_rounds(const CommOptions& comm) {
   if (comm.kind == "none") return 0;
-  return comm.kind == "tarmac" ? comm.rounds : 1;
+  return comm.kind == "tarmac" || comm.kind == "ic3net_tarmac" ? comm.rounds
+                                                               : 1;
 }
 
 void record_replays(Policy& policy, const Config& config,
@@ -166,6 +175,7 @@ void record_replays(Policy& policy, const Config& config,
       replays[e].header =
           make_header(*env, *adapter, config, policy->options(), options);
       replays[e].header.episode = start + e;
+      replays[e].header.scene = adapter->episode_scene(*env, e);
     }
     BatchRecorder recorder(*env, *adapter, &replays);
     const Rollout rollout = collect_rollout(
@@ -184,6 +194,19 @@ void record_replays(Policy& policy, const Config& config,
       const auto success = f.metrics.find("success");
       if (success != f.metrics.end()) f.success = success->second > 0.5;
       f.final_positions = recorder.final_positions(e);
+      // The sampled gates ([T][E][N]) are known only once the rollout is done.
+      if (!rollout.gate.empty()) {
+        const size_t n = env->spec().max_agents;
+        for (ReplayStep& step : replays[e].steps) {
+          for (size_t i = 0; i < n; ++i) {
+            ReplayAgent& a = step.agents[i];
+            if (!a.alive) continue;
+            a.gate_open =
+                rollout.gate[(static_cast<size_t>(step.t) * batch + e) * n +
+                             i] > 0.5f;
+          }
+        }
+      }
       sink(replays[e]);
     }
   }

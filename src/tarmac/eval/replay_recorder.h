@@ -25,7 +25,8 @@ struct ReplayRecordOptions {
 };
 
 // Number of weight matrices per step the communication module `kind` returns
-// (tarmac: its rounds; mean and commnet: 1, uniform mixing; none: 0).
+// (tarmac, ic3net_tarmac: its rounds; mean, commnet, ic3net: 1, uniform
+// mixing; none: 0).
 int comm_weight_rounds(const CommOptions& comm);
 
 // Plays the episodes with `policy` (built from `config`) without gradients and

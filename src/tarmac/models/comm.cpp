@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "tarmac/models/gated_comm.h"
+#include "tarmac/models/tarmac_attention.h"
 #include "tarmac/util/params.h"
 
 namespace tarmac {
@@ -63,32 +65,31 @@ TarmacComm::TarmacComm(int hidden, int key_dim, int value_dim, int rounds)
       key_dim_(key_dim),
       value_dim_(value_dim),
       rounds_(rounds) {
-  kqv_ = register_module("kqv",
-                         torch::nn::Linear(hidden, 2 * key_dim + value_dim));
-  if (rounds_ > 1) {
-    next_state_ = register_module(
-        "next_state", torch::nn::Linear(value_dim + hidden, hidden));
-  }
+  register_tarmac_heads(this, hidden, key_dim, value_dim, rounds, &kqv_,
+                        &next_state_);
 }
 
-CommOutput TarmacComm::forward(const torch::Tensor& h,
-                               const torch::Tensor& alive) {
+CommOutput tarmac_attention(torch::nn::Linear kqv, torch::nn::Linear next_state,
+                            int key_dim, int value_dim, int rounds,
+                            const torch::Tensor& h,
+                            const torch::Tensor& receivers,
+                            const torch::Tensor& senders) {
   CommOutput out;
-  const double scale = 1.0 / std::sqrt(static_cast<double>(key_dim_));
-  // -1e9 rather than -inf keeps rows of environments with no alive agent
-  // finite.
-  torch::Tensor sender_mask = alive.unsqueeze(1);              // [E, 1, N]
-  torch::Tensor pair_mask = alive.unsqueeze(2) * sender_mask;  // [E, N, N]
+  const double scale = 1.0 / std::sqrt(static_cast<double>(key_dim));
+  // -1e9 rather than -inf keeps rows without any sender finite; the pair mask
+  // then zeroes them.
+  torch::Tensor sender_mask = senders.unsqueeze(1);                // [E, 1, N]
+  torch::Tensor pair_mask = receivers.unsqueeze(2) * sender_mask;  // [E, N, N]
   torch::Tensor blocked = (sender_mask == 0);
   torch::Tensor state = h;
   torch::Tensor c;
-  for (int r = 0; r < rounds_; ++r) {
+  for (int r = 0; r < rounds; ++r) {
     if (r > 0)
-      state = torch::tanh(next_state_->forward(torch::cat({c, state}, 2)));
-    torch::Tensor kqv = kqv_->forward(state);
-    torch::Tensor k = kqv.narrow(2, 0, key_dim_);
-    torch::Tensor q = kqv.narrow(2, key_dim_, key_dim_);
-    torch::Tensor v = kqv.narrow(2, 2 * key_dim_, value_dim_);
+      state = torch::tanh(next_state->forward(torch::cat({c, state}, 2)));
+    torch::Tensor heads = kqv->forward(state);
+    torch::Tensor k = heads.narrow(2, 0, key_dim);
+    torch::Tensor q = heads.narrow(2, key_dim, key_dim);
+    torch::Tensor v = heads.narrow(2, 2 * key_dim, value_dim);
     torch::Tensor scores =
         torch::bmm(q, k.transpose(1, 2)) * scale;  // [E, recv, send]
     torch::Tensor alpha =
@@ -100,11 +101,33 @@ CommOutput TarmacComm::forward(const torch::Tensor& h,
   return out;
 }
 
+CommOutput TarmacComm::forward(const torch::Tensor& h,
+                               const torch::Tensor& alive) {
+  return tarmac_attention(kqv_, next_state_, key_dim_, value_dim_, rounds_, h,
+                          alive, alive);
+}
+
+void register_tarmac_heads(torch::nn::Module* module, int hidden, int key_dim,
+                           int value_dim, int rounds, torch::nn::Linear* kqv,
+                           torch::nn::Linear* next_state) {
+  *kqv = module->register_module(
+      "kqv", torch::nn::Linear(hidden, 2 * key_dim + value_dim));
+  if (rounds > 1) {
+    *next_state = module->register_module(
+        "next_state", torch::nn::Linear(value_dim + hidden, hidden));
+  }
+}
+
+double tarmac_flops_per_agent(int hidden, int key_dim, int value_dim,
+                              int rounds, int n) {
+  const double heads = 2.0 * hidden * (2 * key_dim + value_dim);
+  const double attend = 2.0 * n * key_dim + 2.0 * n * value_dim + 5.0 * n;
+  const double next = 2.0 * (value_dim + hidden) * hidden;
+  return rounds * (heads + attend) + (rounds - 1) * next;
+}
+
 double TarmacComm::flops_per_agent(int n) const {
-  const double heads = 2.0 * hidden_ * (2 * key_dim_ + value_dim_);
-  const double attend = 2.0 * n * key_dim_ + 2.0 * n * value_dim_ + 5.0 * n;
-  const double next = 2.0 * (value_dim_ + hidden_) * hidden_;
-  return rounds_ * (heads + attend) + (rounds_ - 1) * next;
+  return tarmac_flops_per_agent(hidden_, key_dim_, value_dim_, rounds_, n);
 }
 
 std::shared_ptr<CommModule> make_comm(const CommOptions& o) {
@@ -116,8 +139,10 @@ std::shared_ptr<CommModule> make_comm(const CommOptions& o) {
     return std::make_shared<TarmacComm>(o.hidden, o.key_dim, o.value_dim,
                                         o.rounds);
   }
+  if (is_gated_comm(o.kind)) return make_gated_comm(o);
   throw InputError("unknown communication module '" + o.kind +
-                   "' (known: none mean commnet tarmac)");
+                   "' (known: none mean commnet tarmac ic3net "
+                   "ic3net_tarmac)");
 }
 
 }  // namespace tarmac

@@ -25,11 +25,13 @@ struct CommOutput {
 
 // Hyper-parameters of a communication module.
 struct CommOptions {
-  std::string kind = "tarmac";  // none | mean | commnet | tarmac
+  // none | mean | commnet | tarmac | ic3net | ic3net_tarmac (gated, see
+  // gated_comm.h)
+  std::string kind = "tarmac";
   int hidden = 128;             // H, size of the agents' hidden states
   int key_dim = 16;             // d_k, signature and query size (TarMAC)
   int value_dim = 32;           // d_v, message value size (mean, TarMAC)
-  int rounds = 1;               // R, communication rounds per step (TarMAC)
+  int rounds = 1;  // R, communication rounds per step (TarMAC, ic3net_tarmac)
 };
 
 // Interface of all communication modules.
@@ -105,8 +107,8 @@ class TarmacComm : public CommModule {
       nullptr};  // [c || h] -> h' (eq. 4), only when rounds > 1
 };
 
-// Builds the module named by `options.kind`; throws InputError for an unknown
-// kind.
+// Builds the module named by `options.kind` (the gated kinds through
+// make_gated_comm); throws InputError for an unknown kind.
 std::shared_ptr<CommModule> make_comm(const CommOptions& options);
 
 }  // namespace tarmac

@@ -1,5 +1,9 @@
 #include "tarmac/models/policy.h"
 
+#include <stdexcept>
+
+#include "tarmac/models/gated_comm.h"
+
 namespace tarmac {
 
 PolicyImpl::PolicyImpl(const PolicyOptions& options) : options_(options) {
@@ -16,6 +20,13 @@ PolicyImpl::PolicyImpl(const PolicyOptions& options) : options_(options) {
       "critic_in", torch::nn::Linear(critic_in, options.critic_hidden));
   critic_out_ = register_module("critic_out",
                                 torch::nn::Linear(options.critic_hidden, 1));
+  if (is_gated_comm(options.comm.kind)) {
+    gate_head_ = register_module("gate_head", torch::nn::Linear(hidden, 2));
+  }
+  if (options.own_value) {
+    own_value_head_ =
+        register_module("own_value_head", torch::nn::Linear(hidden, 1));
+  }
 }
 
 PolicyState PolicyImpl::initial_state(int num_envs, int max_agents) const {
@@ -64,10 +75,32 @@ PolicyStep PolicyImpl::step(const ObsBatch& obs, const torch::Tensor& alive,
   PolicyStep out;
   out.logits = action_head_->forward(h).reshape({e, n, -1});
   out.next.h = h.reshape({e, n, hidden});
+  if (gated()) {
+    out.gate_logits = gate_head_->forward(h).reshape({e, n, 2});
+    return out;
+  }
   CommOutput comm = comm_->forward(out.next.h, alive);
   out.next.message = comm.message;
   out.comm_weights = std::move(comm.weights);
   return out;
+}
+
+void PolicyImpl::communicate(PolicyStep* out, const torch::Tensor& alive,
+                             const torch::Tensor& open) {
+  if (!gated()) {
+    throw std::logic_error("communicate() needs a gated communication module");
+  }
+  CommOutput comm = static_cast<GatedCommModule&>(*comm_).forward_gated(
+      out->next.h, alive, open);
+  out->next.message = comm.message;
+  out->comm_weights = std::move(comm.weights);
+}
+
+torch::Tensor PolicyImpl::own_value(const torch::Tensor& h) {
+  if (own_value_head_.is_empty()) {
+    throw std::logic_error("own_value() needs PolicyOptions::own_value");
+  }
+  return own_value_head_->forward(h).squeeze(-1);
 }
 
 torch::Tensor PolicyImpl::value(const torch::Tensor& h,
@@ -97,7 +130,7 @@ double PolicyImpl::actor_flops_per_agent(int n) const {
   const double hidden = options_.comm.hidden;
   const double in = hidden + comm_->message_dim();
   const double gru = 2.0 * 3 * hidden * (in + hidden) + 12.0 * hidden;
-  const double head = 2.0 * hidden * options_.num_actions;
+  const double head = 2.0 * hidden * (options_.num_actions + (gated() ? 2 : 0));
   return encoder_->flops_per_row(options_.sparse_slots) + gru + head +
          comm_->flops_per_agent(n);
 }

@@ -23,6 +23,9 @@ struct PolicyOptions {
   int num_actions = 2;
   int critic_hidden = 128;
   CommOptions comm;
+  // IC3Net's baseline: a value head on each agent's own hidden state
+  // (own_value()), used by train.algo=ic3net.
+  bool own_value = false;
 };
 
 // Recurrent state carried between steps: hidden states and the message each
@@ -37,6 +40,9 @@ struct PolicyStep {
   torch::Tensor logits;                     // [E, N, A] action logits
   PolicyState next;                         // h^t and c^{t+1}
   std::vector<torch::Tensor> comm_weights;  // per round [E, N, N]
+  // [E, N, 2] logits of the IC3Net gate (0 silent, 1 communicate); undefined
+  // without a gated communication module.
+  torch::Tensor gate_logits;
 };
 
 class PolicyImpl : public torch::nn::Module {
@@ -49,9 +55,25 @@ class PolicyImpl : public torch::nn::Module {
   // One decentralized step: h^t = GRU([enc(o^t) || c^t], h^{t-1}) for alive
   // agents (zero for inactive ones, so an agent that enters starts from a blank
   // state), action logits from h^t, and the messages sent at t aggregated into
-  // c^{t+1}. `alive` is a float 0/1 mask [E, N].
+  // c^{t+1}. `alive` is a float 0/1 mask [E, N]. With a gated module (gated())
+  // the step also returns gate_logits but leaves next.message and
+  // comm_weights empty: the caller samples the gates and then calls
+  // communicate().
   PolicyStep step(const ObsBatch& obs, const torch::Tensor& alive,
                   const PolicyState& state);
+
+  // True when the communication module is IC3Net-gated (models/gated_comm.h).
+  bool gated() const { return !gate_head_.is_empty(); }
+
+  // Gated modules: fills out->next.message and out->comm_weights with the
+  // messages of step t sent only by the agents whose gate is `open` ([E, N]
+  // float 0/1, chosen from out->gate_logits); `alive` as in step().
+  void communicate(PolicyStep* out, const torch::Tensor& alive,
+                   const torch::Tensor& open);
+
+  // IC3Net baseline b_i = w . h_i + b on each agent's own hidden state (only
+  // with options.own_value); h [..., H], returns [...].
+  torch::Tensor own_value(const torch::Tensor& h);
 
   // Centralized critic: V_i from agent i's hidden state and the mean, over the
   // other alive agents of the same environment, of their hidden states and
@@ -76,6 +98,10 @@ class PolicyImpl : public torch::nn::Module {
   torch::nn::Linear action_head_{nullptr};
   torch::nn::Linear critic_in_{nullptr};
   torch::nn::Linear critic_out_{nullptr};
+  // Registered after everything else and only when used, so that models
+  // without them initialise exactly as before.
+  torch::nn::Linear gate_head_{nullptr};
+  torch::nn::Linear own_value_head_{nullptr};
 };
 TORCH_MODULE(Policy);
 

@@ -24,7 +24,7 @@ std::vector<ParamDef> main_defs() {
        "communication module",
        0,
        0,
-       {"none", "mean", "commnet", "tarmac"}},
+       {"none", "mean", "commnet", "tarmac", "ic3net", "ic3net_tarmac"}},
       {"model.hidden", T::kInt, "128", "GRU hidden size", 1, 4096},
       {"model.key_dim", T::kInt, "16", "TarMAC signature/query size d_k", 1,
        1024},
@@ -34,6 +34,18 @@ std::vector<ParamDef> main_defs() {
        16},
       {"model.critic_hidden", T::kInt, "128", "centralized critic hidden size",
        1, 4096},
+      {"train.algo",
+       T::kString,
+       "a2c",
+       "a2c (actor-critic with the centralized critic) or ic3net (IC3Net's "
+       "REINFORCE with a per-agent baseline on its own hidden state)",
+       0,
+       0,
+       {"a2c", "ic3net"}},
+      {"train.mean_ratio", T::kDouble, "0",
+       "ic3net: weight of the mean over agents in each agent's return (0: "
+       "individual returns, IC3Net; 1: shared, IC3Net's CommNet)",
+       0, 1},
       {"train.num_envs", T::kInt, "16",
        "batch size B: parallel environments per update", 1, 65536},
       {"train.updates", T::kInt, "2000",
@@ -227,6 +239,7 @@ PolicyOptions Config::policy_options(const EnvSpec& spec) const {
   o.comm.key_dim = get_int("model.key_dim");
   o.comm.value_dim = get_int("model.value_dim");
   o.comm.rounds = get_int("model.rounds");
+  o.own_value = get_string("train.algo") == "ic3net";
   return o;
 }
 

@@ -36,7 +36,7 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env,
   Rollout r;
   r.episode_reward.assign(e_count, 0.f);
   PolicyState state = policy->initial_state(e_count, n);
-  std::vector<int32_t> actions(agents, 0);
+  std::vector<int32_t> actions(agents, 0), gates;
   std::vector<float> alive(agents), fresh(agents);
   for (int t = 0; t < s.max_steps; ++t) {
     bool all_done = true;
@@ -66,6 +66,16 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env,
     torch::Tensor p_t = log_p.exp();
     torch::Tensor probs = p_t.detach().contiguous();
     const float* p = probs.data_ptr<float>();
+    const bool gated = out.gate_logits.defined();
+    torch::Tensor gate_log_p, gate_p_t, gate_probs;
+    const float* gp = nullptr;
+    if (gated) {
+      gate_log_p = torch::log_softmax(out.gate_logits, 2);
+      gate_p_t = gate_log_p.exp();
+      gate_probs = gate_p_t.detach().contiguous();
+      gp = gate_probs.data_ptr<float>();
+      gates.assign(agents, 0);
+    }
     for (int e = 0; e < e_count; ++e) {
       for (int i = 0; i < n; ++i) {
         const size_t k = static_cast<size_t>(e) * n + i;
@@ -89,13 +99,33 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env,
           }
         }
         actions[k] = a;
+        if (gated && alive[k] > 0) {
+          // The gate takes the draw after the action: models without a gate
+          // keep their sampling stream.
+          const float p_silent = gp[2 * k];
+          gates[k] = greedy ? (gp[2 * k + 1] > p_silent ? 1 : 0)
+                            : (action_rngs[e].uniform() < p_silent ? 0 : 1);
+        }
       }
     }
     torch::Tensor a_t =
         torch::from_blob(actions.data(), {e_count, n}, torch::kInt32)
             .to(torch::kInt64);
-    r.log_prob.push_back(log_p.gather(2, a_t.unsqueeze(2)).squeeze(2));
-    r.entropy.push_back(-(p_t * log_p).sum(2));
+    if (gated) {
+      torch::Tensor g_t =
+          torch::from_blob(gates.data(), {e_count, n}, torch::kInt32)
+              .to(torch::kInt64);
+      r.log_prob.push_back(log_p.gather(2, a_t.unsqueeze(2)).squeeze(2) +
+                           gate_log_p.gather(2, g_t.unsqueeze(2)).squeeze(2));
+      r.entropy.push_back(-(p_t * log_p).sum(2) -
+                          (gate_p_t * gate_log_p).sum(2));
+      policy->communicate(&out, alive_t, g_t.to(torch::kFloat32));
+      for (size_t k = 0; k < agents; ++k)
+        r.gate.push_back(static_cast<float>(gates[k]));
+    } else {
+      r.log_prob.push_back(log_p.gather(2, a_t.unsqueeze(2)).squeeze(2));
+      r.entropy.push_back(-(p_t * log_p).sum(2));
+    }
     r.hidden.push_back(out.next.h);
     for (size_t k = 0; k < agents; ++k) r.actions.push_back(actions[k]);
     r.alive.insert(r.alive.end(), alive.begin(), alive.end());

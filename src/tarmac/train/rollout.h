@@ -30,6 +30,10 @@ struct Rollout {
   std::vector<float> continues;  // [T][E][N]: same agent still acting at t + 1
   std::vector<float>
       episode_reward;  // [E]: sum of all agents' rewards over the episode
+  // [T][E][N]: IC3Net gate action (1: communicate) of agents that acted, 0
+  // otherwise; empty without a gated policy. log_prob and entropy then
+  // include the gate's (IC3Net's multi-head log-density and entropy).
+  std::vector<float> gate;
 };
 
 // Called after each step with the step index, the policy output, the sampled
@@ -44,9 +48,11 @@ ObsBatch observation_tensors(const BatchedEnv& env);
 // Runs every environment of `env` (already reset) until all are done or
 // max_steps is reached. Actions are sampled from the policy with
 // `action_rngs[e]` for environment e (or taken greedily), in agent order, so
-// results do not depend on how the batch is split. With `with_grad` the
-// autograd graph is kept for a backward pass; `bptt` > 0 cuts it every `bptt`
-// steps.
+// results do not depend on how the batch is split. With a gated policy each
+// agent then draws its gate from the same generator right after its action,
+// and the messages are sent only by the agents whose gate is open. With
+// `with_grad` the autograd graph is kept for a backward pass; `bptt` > 0 cuts
+// it every `bptt` steps.
 Rollout collect_rollout(Policy& policy, BatchedEnv& env,
                         std::vector<Rng>& action_rngs, bool greedy,
                         bool with_grad, int bptt = 0,

@@ -13,6 +13,7 @@
 #include "tarmac/envs/registry.h"
 #include "tarmac/eval/evaluate.h"
 #include "tarmac/train/checkpoint.h"
+#include "tarmac/train/ic3net_loss.h"
 #include "tarmac/train/rollout.h"
 #include "tarmac/util/parallel.h"
 #include "tarmac/util/params.h"
@@ -34,7 +35,8 @@ void write_file(const std::string& path, const std::string& text) {
 
 // Columns of a shard's row in the first exchange (float64): the sums behind
 // the batch-wide advantage normalisation, its episode statistics, its rank's
-// stop request and weights fingerprint, then its environment metric sums.
+// stop request and weights fingerprint, then its environment metric sums and,
+// for gated policies, its sum of open gates.
 enum SumColumn {
   kCount,
   kAdvSum,
@@ -248,6 +250,11 @@ void Trainer::shard_forward(int index, int64_t update, torch::Tensor& sums) {
       returns[idx] = r.reward[idx] + gamma * r.continues[idx] * next;
     }
   }
+  const bool ic3net = config_.get_string("train.algo") == "ic3net";
+  if (ic3net) {
+    ic3net_mix_returns(returns, r.alive, t_count, e_count, n,
+                       config_.get_double("train.mean_ratio"));
+  }
   auto as_tensor = [&](std::vector<float>& v) {
     return torch::from_blob(v.data(), {t_count, e_count, n}, torch::kFloat32)
         .clone();
@@ -262,9 +269,14 @@ void Trainer::shard_forward(int index, int64_t update, torch::Tensor& sums) {
   sh.entropy = torch::stack(r.entropy);
   // A detached critic keeps large value errors from swamping the policy
   // gradient of the trunk.
-  sh.value = policy_->value(
-      config_.get_bool("train.critic_detach") ? hidden.detach() : hidden,
-      actions, sh.alive);
+  if (ic3net) {
+    // IC3Net's baseline trains the trunk too (its value head is not detached).
+    sh.value = policy_->own_value(hidden) * sh.alive;
+  } else {
+    sh.value = policy_->value(
+        config_.get_bool("train.critic_detach") ? hidden.detach() : hidden,
+        actions, sh.alive);
+  }
   sh.advantage = (sh.ret - sh.value).detach();
 
   double* row = sums.data_ptr<double>() + index * sums.size(1);
@@ -286,11 +298,16 @@ void Trainer::shard_forward(int index, int64_t update, torch::Tensor& sums) {
     if (names[j] == "success") row[kSuccess] = metrics[j];
   }
   row[kEpisodes] = e_count;
+  if (policy_->gated()) {
+    double open = 0;
+    for (float g : r.gate) open += g;
+    metrics[names.size()] = open;
+  }
 }
 
-void Trainer::shard_backward(int index, double count, double adv_mean,
-                             double adv_std, double entropy_coef,
-                             torch::Tensor& grads) {
+void Trainer::shard_backward(int index, double count, double steps,
+                             double adv_mean, double adv_std,
+                             double entropy_coef, torch::Tensor& grads) {
   Shard& sh = shards_[index];
   torch::Tensor advantage = sh.advantage;
   if (config_.get_bool("train.normalize_advantages")) {
@@ -298,14 +315,23 @@ void Trainer::shard_backward(int index, double count, double adv_mean,
   }
   // Every shard divides by the batch-wide count, so the shard gradients add up
   // to the gradient of the batch mean.
-  torch::Tensor policy_loss =
-      -(sh.log_prob * advantage * sh.alive).sum() / count;
-  torch::Tensor value_loss =
-      0.5 * ((sh.ret - sh.value).pow(2) * sh.alive).sum() / count;
-  torch::Tensor entropy_mean = (sh.entropy * sh.alive).sum() / count;
-  torch::Tensor loss = policy_loss +
-                       config_.get_double("train.value_coef") * value_loss -
-                       entropy_coef * entropy_mean;
+  torch::Tensor policy_loss, value_loss, entropy_mean, loss;
+  if (config_.get_string("train.algo") == "ic3net") {
+    Ic3NetLoss l = ic3net_loss(
+        sh.log_prob, sh.entropy, sh.value, sh.ret, advantage, sh.alive, steps,
+        config_.get_double("train.value_coef"), entropy_coef);
+    policy_loss = l.policy;
+    value_loss = l.value;
+    loss = l.total;
+    // Logged per agent-step, like the actor-critic's.
+    entropy_mean = (sh.entropy * sh.alive).sum().detach() / count;
+  } else {
+    policy_loss = -(sh.log_prob * advantage * sh.alive).sum() / count;
+    value_loss = 0.5 * ((sh.ret - sh.value).pow(2) * sh.alive).sum() / count;
+    entropy_mean = (sh.entropy * sh.alive).sum() / count;
+    loss = policy_loss + config_.get_double("train.value_coef") * value_loss -
+           entropy_coef * entropy_mean;
+  }
   const std::vector<torch::Tensor> shard_grads = torch::autograd::grad(
       {loss}, params_, /*grad_outputs=*/{}, /*retain_graph=*/false,
       /*create_graph=*/false, /*allow_unused=*/true);
@@ -328,7 +354,8 @@ void Trainer::shard_backward(int index, double count, double adv_mean,
 
 int64_t Trainer::sums_row_size() const {
   return kEnvMetrics +
-         static_cast<int64_t>(shards_[0].env->episode_metric_names().size());
+         static_cast<int64_t>(shards_[0].env->episode_metric_names().size()) +
+         (policy_->gated() ? 1 : 0);
 }
 
 int64_t Trainer::bucket_row_size() const { return param_count_ + kLossColumns; }
@@ -367,13 +394,15 @@ UpdateStats Trainer::train_update(int64_t update, bool stop_requested) {
           "every rank");
     }
   }
-  double count = 0, adv_sum = 0, adv_sq_sum = 0;
+  double count = 0, adv_sum = 0, adv_sq_sum = 0, steps = 0;
   for (int s = 0; s < shard_count; ++s) {
     count += sum_row(s)[kCount];
+    steps += sum_row(s)[kLength];
     adv_sum += sum_row(s)[kAdvSum];
     adv_sq_sum += sum_row(s)[kAdvSqSum];
   }
   count = std::max(1.0, count);
+  steps = std::max(1.0, steps);
   const double adv_mean = adv_sum / count;
   const double adv_std =
       std::sqrt(std::max(0.0, adv_sq_sum / count - adv_mean * adv_mean));
@@ -382,7 +411,7 @@ UpdateStats Trainer::train_update(int64_t update, bool stop_requested) {
       torch::zeros({local, bucket_row_size()}, torch::kFloat32);
   parallel_for(local, threads, [&](int i) {
     at::set_num_threads(1);
-    shard_backward(i, count, adv_mean, adv_std, ent_coef, local_grads);
+    shard_backward(i, count, steps, adv_mean, adv_std, ent_coef, local_grads);
   });
   // The one flat gradient bucket of this update.
   const torch::Tensor grads = comm_->all_gather(local_grads);
@@ -422,6 +451,7 @@ UpdateStats Trainer::train_update(int64_t update, bool stop_requested) {
     st.entropy += losses[2];
     for (size_t j = 0; j < metric_count; ++j)
       st.env_metrics[j] += row[kEnvMetrics + j];
+    if (policy_->gated()) st.gate_open += row[kEnvMetrics + metric_count];
     st.stop = st.stop || row[kStop] != 0;
   }
   st.grad_norm = grad_norm;
@@ -477,6 +507,8 @@ bool Trainer::run(const std::atomic<bool>* stop) {
   for (const auto& nm : names) {
     if (nm != "success") columns.push_back("env_" + nm);
   }
+  const bool gated = policy_->gated();
+  if (gated) columns.push_back("gate_open");
   // Timing columns last: they are the only ones that differ between identical
   // runs.
   columns.push_back("wall_time_s");
@@ -509,6 +541,7 @@ bool Trainer::run(const std::atomic<bool>* stop) {
     acc.grad_norm += st.grad_norm;
     acc.agent_steps += st.agent_steps;
     acc.env_steps += st.env_steps;
+    acc.gate_open += st.gate_open;
     for (size_t j = 0; j < names.size(); ++j)
       acc.env_metrics[j] += st.env_metrics[j];
     ++acc_updates;
@@ -532,6 +565,7 @@ bool Trainer::run(const std::atomic<bool>* stop) {
         if (names[j] != "success")
           row.push_back(acc.env_metrics[j] / acc.episodes);
       }
+      if (gated) row.push_back(acc.gate_open / std::max(1.0, acc.agent_steps));
       row.push_back(wall);
       row.push_back(acc.env_steps / secs);
       row.push_back(acc.agent_steps / secs);

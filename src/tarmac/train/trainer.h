@@ -10,6 +10,9 @@
 // slices; every rank gathers every slice's sums and gradients (one flat bucket
 // per update) and adds them in slice order, so that a run gives the same
 // numbers whatever the number of ranks. Rank 0 alone writes the run directory.
+// With train.algo=ic3net the loss is IC3Net's REINFORCE with a per-agent
+// baseline instead (train/ic3net_loss.h documents the correspondence with
+// IC3Net's trainer.py); everything else (rollout, shards, exchange) is shared.
 #ifndef TARMAC_TRAIN_TRAINER_H_
 #define TARMAC_TRAIN_TRAINER_H_
 
@@ -32,6 +35,7 @@ struct UpdateStats {
   double episodes = 0, success = 0, reward = 0, length = 0;
   double entropy = 0, policy_loss = 0, value_loss = 0, grad_norm = 0;
   double agent_steps = 0, env_steps = 0;
+  double gate_open = 0;  // open IC3Net gates summed over alive agent-steps
   std::vector<double>
       env_metrics;    // sums over episodes, in episode_metric_names() order
   bool stop = false;  // some rank asked to stop after this update
@@ -124,8 +128,11 @@ class Trainer {
   void shard_forward(int index, int64_t update, torch::Tensor& sums);
   // Loss of local shard `index` with batch-wide normalisers; writes its
   // flattened parameter gradients and losses into row `index` of `grads`.
-  void shard_backward(int index, double count, double adv_mean, double adv_std,
-                      double entropy_coef, torch::Tensor& grads);
+  // `steps` is the batch's environment steps (train.algo=ic3net's
+  // normaliser).
+  void shard_backward(int index, double count, double steps, double adv_mean,
+                      double adv_std, double entropy_coef,
+                      torch::Tensor& grads);
 
   Config config_;
   std::string out_dir_;

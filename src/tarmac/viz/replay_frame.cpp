@@ -86,6 +86,8 @@ ReplayRenderer::ReplayRenderer(const Replay& replay,
   const int legend_height = draw_frame_legend(
       nullptr, legend_x_, kMapTop, frame_legend_width(legend()), legend(), {});
   width_ = legend_x_ + frame_legend_width(legend()) + kPad;
+  // Small maps (Predator-Prey 5 x 5) must still fit the title.
+  width_ = std::max(width_, 2 * kPad + text_width(title_text(), kTitleScale));
   height_ = kMapTop + std::max(grid_.height(), legend_height) + kPad;
 }
 
@@ -115,13 +117,15 @@ FrameLegend ReplayRenderer::legend() const {
           round_,         h.rounds,     h.max_agents};
 }
 
-void ReplayRenderer::draw_title(Image& image, int index) const {
+std::string ReplayRenderer::title_text() const {
   const ReplayHeader& h = replay_.header;
+  return scene_->title() + "   " + comm_summary(h) + "   episode " +
+         std::to_string(h.episode) + ", seed " + std::to_string(h.seed);
+}
+
+void ReplayRenderer::draw_title(Image& image, int index) const {
   const int steps = static_cast<int>(replay_.steps.size());
-  draw_text(image, kPad, kPad,
-            scene_->title() + "   " + comm_summary(h) + "   episode " +
-                std::to_string(h.episode) + ", seed " + std::to_string(h.seed),
-            kText, kTitleScale);
+  draw_text(image, kPad, kPad, title_text(), kText, kTitleScale);
   int collisions = 0;
   for (int t = 0; t < index; ++t) {
     collisions += replay_.steps[t].collisions.value_or(0);
@@ -180,7 +184,10 @@ void ReplayRenderer::draw_agents(Image& image, int index) const {
     const auto& matrix = step.attention[round_];
     for (size_t a = 0; a < matrix.size(); ++a) {
       for (size_t b = 0; b < matrix[a].size(); ++b) {
-        if (a != b && matrix[a][b] > options_.threshold) {
+        // A sender whose gate was closed sent nothing.
+        const bool silent =
+            step.agents[step.attention_ids[b]].gate_open == false;
+        if (a != b && !silent && matrix[a][b] > options_.threshold) {
           arrows.emplace_back(matrix[a][b], step.attention_ids[b],
                               step.attention_ids[a]);
         }
@@ -200,6 +207,10 @@ void ReplayRenderer::draw_agents(Image& image, int index) const {
   for (size_t k = 0; k < agents.size(); ++k) {
     const FrameAgent& a = agents[k];
     draw_agent(image, centers[k], radii[k], a.id, a.action, id_scale);
+    const bool at_step = index < static_cast<int>(replay_.steps.size());
+    scene_->draw_agent_marks(
+        image, grid_, at_step ? &replay_.steps[index].agents[a.id] : nullptr,
+        centers[k], radii[k]);
     if (a.goal.empty()) continue;
     // The goal goes into the cell's lower right corner, clear of the disc.
     const int scale = large ? 2 : 1;

@@ -8,6 +8,7 @@
 #define TARMAC_VIZ_REPLAY_FRAME_H_
 
 #include <memory>
+#include <string>
 
 #include "tarmac/eval/replay.h"
 #include "tarmac/viz/frame_legend.h"
@@ -47,6 +48,7 @@ class ReplayRenderer {
 
  private:
   FrameLegend legend() const;
+  std::string title_text() const;
   void draw_title(Image& image, int index) const;
   void draw_agents(Image& image, int index) const;
 

@@ -14,8 +14,12 @@ std::unique_ptr<SceneDrawer> make_scene_drawer(const ReplayHeader& header) {
   if (header.env_name == "traffic_junction") {
     return make_traffic_junction_scene_drawer(header);
   }
+  if (header.env_name == "shapes") return make_shapes_scene_drawer(header);
+  if (header.env_name == "predator_prey") {
+    return make_predator_prey_scene_drawer(header);
+  }
   throw InputError("cannot draw replays of environment '" + header.env_name +
-                   "' (supported: traffic_junction)");
+                   "' (supported: traffic_junction, shapes, predator_prey)");
 }
 
 }  // namespace tarmac::viz

@@ -58,6 +58,14 @@ class SceneDrawer {
   virtual std::string goal_note() const = 0;
   // Short name of the map, e.g. "traffic_junction hard".
   virtual std::string title() const = 0;
+  // Environment-specific marks on an agent drawn as a disc of `radius` at
+  // `center`: `agent` is its slot at the frame's step, or null for the final
+  // state (default: none; Predator-Prey marks frozen predators and gates).
+  virtual void draw_agent_marks(Image& image, const GridFrame& frame,
+                                const ReplayAgent* agent, Point center,
+                                double radius) const {
+    (void)image, (void)frame, (void)agent, (void)center, (void)radius;
+  }
 };
 
 // The drawer for `header`'s environment; throws InputError naming the
@@ -67,6 +75,17 @@ std::unique_ptr<SceneDrawer> make_scene_drawer(const ReplayHeader& header);
 // Traffic Junction: off-road, road and junction cells, lane direction marks,
 // entry markers; junction outlines (scene format in docs/replay_format.md).
 std::unique_ptr<SceneDrawer> make_traffic_junction_scene_drawer(
+    const ReplayHeader& header);
+
+// SHAPES: the episode's image, one grid cell per pixel, with the black
+// background shown light grey so that agents and arrows stay visible, and
+// thin lines between the image's shape cells.
+std::unique_ptr<SceneDrawer> make_shapes_scene_drawer(
+    const ReplayHeader& header);
+
+// Predator-Prey: the grid and the prey; frozen predators get a square frame
+// and every agent with a gate a dot (filled green: open, hollow grey: closed).
+std::unique_ptr<SceneDrawer> make_predator_prey_scene_drawer(
     const ReplayHeader& header);
 
 }  // namespace tarmac::viz

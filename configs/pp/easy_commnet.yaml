@@ -1,0 +1,38 @@
+# Predator-Prey easy (3 predators, 5x5, vision 0, 20 steps), mixed mode: CommNet (IC3Net's --commnet: no gate, shared returns, mean_ratio 1).
+# Paper Table 5 (average steps to finish an episode, lower is better); docs/predator_prey.md.
+# Train: tarmac train --config configs/pp/easy_commnet.yaml --out runs/pp_easy_commnet
+# Settings after IC3Net's README (hidden 128, lr 0.001, --detach_gap 10) and trainer.py
+# (RMSprop alpha 0.97 eps 1e-6, gamma 1, value_coeff 0.01, no entropy bonus, no clipping).
+# IC3Net's update sees ~8000 env steps (16 processes x 500); ours sees num_envs episodes, and
+# the number of updates is a compute choice (easy: 0.16 s per update on one thread, measured).
+seed: 1
+env:
+  name: predator_prey
+  difficulty: easy
+  mode: mixed
+  prey_comm: false
+model:
+  comm: commnet
+  rounds: 1
+  hidden: 128
+  key_dim: 16
+  value_dim: 32
+train:
+  algo: ic3net
+  mean_ratio: 1.0
+  num_envs: 64
+  shards: 2
+  updates: 20000
+  lr: 0.001
+  rmsprop_alpha: 0.97
+  rmsprop_eps: 1.0e-06
+  gamma: 1.0
+  value_coef: 0.01
+  entropy_coef: 0.0
+  max_grad_norm: 0
+  normalize_advantages: false
+  bptt: 10
+  log_interval: 50
+  checkpoint_interval: 200
+eval:
+  episodes: 1000

@@ -1,0 +1,38 @@
+# Predator-Prey hard (10 predators, 20x20, vision 1, 80 steps), mixed mode: IC3Net + TarMAC, 1 round.
+# Paper Table 5 (average steps to finish an episode, lower is better); docs/predator_prey.md.
+# Train: tarmac train --config configs/pp/hard_ic3net_tarmac.yaml --out runs/pp_hard_ic3net_tarmac
+# Settings after IC3Net's README (hidden 128, lr 0.001, --detach_gap 10) and trainer.py
+# (RMSprop alpha 0.97 eps 1e-6, gamma 1, value_coeff 0.01, no entropy bonus, no clipping).
+# IC3Net's update sees ~8000 env steps (16 processes x 500); ours sees num_envs episodes, and
+# the number of updates is a compute choice.
+seed: 1
+env:
+  name: predator_prey
+  difficulty: hard
+  mode: mixed
+  prey_comm: false
+model:
+  comm: ic3net_tarmac
+  rounds: 1
+  hidden: 128
+  key_dim: 16
+  value_dim: 32
+train:
+  algo: ic3net
+  mean_ratio: 0.0
+  num_envs: 64
+  shards: 2
+  updates: 10000
+  lr: 0.001
+  rmsprop_alpha: 0.97
+  rmsprop_eps: 1.0e-06
+  gamma: 1.0
+  value_coef: 0.01
+  entropy_coef: 0.0
+  max_grad_norm: 0
+  normalize_advantages: false
+  bptt: 10
+  log_interval: 50
+  checkpoint_interval: 200
+eval:
+  episodes: 1000

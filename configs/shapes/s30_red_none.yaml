@@ -1,0 +1,33 @@
+# SHAPES 30x30, 4 agents, find[red], communication: none (paper Table 2: 95.3%).
+# Train: tarmac train --config configs/shapes/s30_red_none.yaml --out runs/shapes_s30_red_none
+# Episodes last 30 steps; success = all agents on their goals after the last step (docs/shapes.md).
+seed: 1
+env:
+  name: shapes
+  size: 30
+  num_agents: 4
+  goals: red
+  step_size: 2
+  max_steps: 30
+  empty_prob: 0.2
+model:
+  comm: none
+  rounds: 1
+  hidden: 128
+  key_dim: 16
+  value_dim: 32
+train:
+  num_envs: 16
+  updates: 10000
+  lr: 0.0007
+  rmsprop_alpha: 0.99
+  gamma: 0.99
+  normalize_advantages: true
+  # Probe on s30_red_tarmac (docs/shapes.md): a constant 0.01 learnt faster than 0.05 annealed to
+  # 0.01 (mean training success over updates 1050-1090: 21.6% vs 11.4%); the update count is an
+  # estimate, not a measured convergence point.
+  entropy_coef: 0.01
+  log_interval: 50
+  checkpoint_interval: 200
+eval:
+  episodes: 1000
