@@ -111,21 +111,20 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env,
     torch::Tensor a_t =
         torch::from_blob(actions.data(), {e_count, n}, torch::kInt32)
             .to(torch::kInt64);
+    torch::Tensor step_log_prob = log_p.gather(2, a_t.unsqueeze(2)).squeeze(2);
+    torch::Tensor step_entropy = -(p_t * log_p).sum(2);
     if (gated) {
       torch::Tensor g_t =
           torch::from_blob(gates.data(), {e_count, n}, torch::kInt32)
               .to(torch::kInt64);
-      r.log_prob.push_back(log_p.gather(2, a_t.unsqueeze(2)).squeeze(2) +
-                           gate_log_p.gather(2, g_t.unsqueeze(2)).squeeze(2));
-      r.entropy.push_back(-(p_t * log_p).sum(2) -
-                          (gate_p_t * gate_log_p).sum(2));
+      step_log_prob =
+          step_log_prob + gate_log_p.gather(2, g_t.unsqueeze(2)).squeeze(2);
+      step_entropy = step_entropy - (gate_p_t * gate_log_p).sum(2);
       policy->communicate(&out, alive_t, g_t.to(torch::kFloat32));
-      for (size_t k = 0; k < agents; ++k)
-        r.gate.push_back(static_cast<float>(gates[k]));
-    } else {
-      r.log_prob.push_back(log_p.gather(2, a_t.unsqueeze(2)).squeeze(2));
-      r.entropy.push_back(-(p_t * log_p).sum(2));
+      r.gate.insert(r.gate.end(), gates.begin(), gates.end());
     }
+    r.log_prob.push_back(step_log_prob);
+    r.entropy.push_back(step_entropy);
     r.hidden.push_back(out.next.h);
     for (size_t k = 0; k < agents; ++k) r.actions.push_back(actions[k]);
     r.alive.insert(r.alive.end(), alive.begin(), alive.end());
