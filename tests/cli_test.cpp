@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tarmac/util/dir_lock.h"
 #include "test_util.h"
 
 namespace {
@@ -303,6 +304,62 @@ TEST(Cli, SweepRejectsUnknownSpecKey) {
       testing_util::RunCli("sweep --spec '" + spec + "'", scratch);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("parallel"), std::string::npos) << r.err;
+}
+
+// --jobs overrides the spec's job count; --threads reaches every run.
+TEST(Cli, SweepJobsAndThreadsFlags) {
+  testing_util::ScratchDir scratch;
+  const std::string out = scratch.Sub("sweep");
+  const std::string spec = scratch.Sub("spec.yaml");
+  testing_util::WriteFile(
+      spec, "out: " + out +
+                "\njobs: 0\nseeds: [1]\nruns:\n"
+                "  - name: a\n    config: configs/test/tiny.yaml\n"
+                "    overrides: [eval.episodes=2, train.updates=1]\n");
+  // The spec alone is refused (jobs 0); the flag replaces it.
+  EXPECT_NE(testing_util::RunCli("sweep --spec '" + spec + "'", scratch)
+                .exit_code,
+            0);
+  const testing_util::CommandResult r = testing_util::RunCli(
+      "sweep --spec '" + spec + "' --jobs 1 --threads 1", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out + "/a/seed_1/final_eval.json"));
+  EXPECT_NE(testing_util::RunCli(
+                "sweep --spec '" + spec + "' --jobs 0", scratch)
+                .exit_code,
+            0);
+}
+
+// A run directory held by another process is refused before anything in it
+// is touched, also with --force.
+TEST(Cli, TrainRefusesARunDirectoryInUse) {
+  testing_util::ScratchDir scratch;
+  const std::string dir = scratch.Sub("run");
+  const testing_util::CommandResult first = testing_util::RunCli(
+      "train --config configs/test/tiny.yaml --out '" + dir +
+          "' --quiet train.updates=1 eval.episodes=2",
+      scratch);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const std::string before = testing_util::ReadFile(dir + "/metrics.csv");
+  {
+    DirLock held(dir);
+    const testing_util::CommandResult r = testing_util::RunCli(
+        "train --config configs/test/tiny.yaml --out '" + dir +
+            "' --quiet --force train.updates=1 eval.episodes=2",
+        scratch);
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.err.find("in use by another process"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find(dir), std::string::npos) << r.err;
+    EXPECT_EQ(testing_util::ReadFile(dir + "/metrics.csv"), before);
+    EXPECT_THROW(DirLock again(dir), InputError);
+  }
+  // Released: the run can be resumed or replaced again.
+  const testing_util::CommandResult after = testing_util::RunCli(
+      "train --config configs/test/tiny.yaml --out '" + dir +
+          "' --quiet --force train.updates=1 eval.episodes=2",
+      scratch);
+  EXPECT_EQ(after.exit_code, 0) << after.err;
 }
 
 }  // namespace

@@ -32,7 +32,9 @@ struct SweepRun {
   size_t seed_index = 0;          // position of its seed in `seeds`
 };
 
-std::vector<SweepRun> read_spec(const std::string& path, int* jobs) {
+// `jobs_flag` > 0 replaces the spec's 'jobs' (which is then not checked).
+std::vector<SweepRun> read_spec(const std::string& path, int jobs_flag,
+                                int* jobs) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -51,6 +53,7 @@ std::vector<SweepRun> read_spec(const std::string& path, int* jobs) {
     throw InputError(path + ": a sweep spec needs 'out', 'seeds' and 'runs'");
   }
   *jobs = root["jobs"] ? root["jobs"].as<int>() : 2;
+  if (jobs_flag > 0) *jobs = jobs_flag;
   if (*jobs < 1) throw InputError(path + ": 'jobs' must be >= 1");
   const std::string order =
       root["order"] ? root["order"].as<std::string>() : "configs";
@@ -80,9 +83,6 @@ std::vector<SweepRun> read_spec(const std::string& path, int* jobs) {
       r.dir = out + "/" + name + "/seed_" + s.as<std::string>();
       r.args = {"train", "--config", run["config"].as<std::string>(), "--out",
                 r.dir,   "--quiet",  "seed=" + s.as<std::string>()};
-      // Parallel runs already fill the cores; results do not depend on the
-      // thread count.
-      if (*jobs > 1) r.args.push_back("train.threads=1");
       r.args.insert(r.args.end(), overrides.begin(), overrides.end());
       runs.push_back(r);
     }
@@ -107,9 +107,20 @@ void add_sweep_command(CLI::App& app) {
          "sweep spec (YAML: out, seeds, runs[name, config, overrides], jobs, "
          "order: configs|seeds)")
       ->required();
+  auto jobs_flag = std::make_shared<int>(0);
+  cmd->add_option("--jobs", *jobs_flag,
+                  "runs at a time (default: the spec's 'jobs', else 2)")
+      ->check(CLI::PositiveNumber);
+  auto threads_flag = std::make_shared<int>(0);
+  cmd->add_option("--threads", *threads_flag,
+                  "threads of each run (default: 1 when jobs > 1, else the "
+                  "config's train.threads); results do not depend on it")
+      ->check(CLI::PositiveNumber);
   cmd->callback([=] {
     int jobs = 2;
-    std::vector<SweepRun> runs = read_spec(*spec, &jobs);
+    std::vector<SweepRun> runs = read_spec(*spec, *jobs_flag, &jobs);
+    // Parallel runs already fill the cores.
+    const int threads = *threads_flag > 0 ? *threads_flag : (jobs > 1 ? 1 : 0);
     const std::string exe = self_executable();
     catch_interrupts(on_sweep_signal);
     std::map<pid_t, size_t> running;
@@ -127,13 +138,14 @@ void add_sweep_command(CLI::App& app) {
         std::vector<std::string> args = r.args;
         if (std::filesystem::exists(r.dir + "/checkpoint.pt")) {
           args = {"train", "--out", r.dir, "--resume", "--quiet"};
-          if (jobs > 1) args.insert(args.end(), {"--threads", "1"});
           std::fprintf(stderr, "[sweep] %s: resuming\n", r.dir.c_str());
         } else {
           args.push_back(
               "--force");  // a run without checkpoint has nothing worth keeping
           std::fprintf(stderr, "[sweep] %s: starting\n", r.dir.c_str());
         }
+        if (threads > 0)
+          args.insert(args.end(), {"--threads", std::to_string(threads)});
         running[start_process(exe, args)] = next - 1;
       }
       if (running.empty()) break;

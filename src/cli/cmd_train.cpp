@@ -11,6 +11,7 @@
 #include "tarmac/train/config.h"
 #include "tarmac/train/distributed.h"
 #include "tarmac/train/trainer.h"
+#include "tarmac/util/dir_lock.h"
 
 namespace tarmac::cli {
 namespace {
@@ -84,6 +85,9 @@ void add_train_command(CLI::App& app) {
                    : Config::load(*config_path, *overrides);
       Trainer::check_split(config, dist->world_size);
     }
+    // Held until the process ends; before --force can replace anything.
+    std::unique_ptr<DirLock> lock;
+    if (root) lock = std::make_unique<DirLock>(*out);
     if (root && !*resume && !*force) {
       for (const char* file : {"checkpoint.pt", "metrics.csv"}) {
         if (std::filesystem::exists(*out + "/" + file)) {
