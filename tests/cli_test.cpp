@@ -289,7 +289,8 @@ TEST(Cli, SweepOrderBySeedsRunsEveryConfigOfASeedFirst) {
 TEST(Cli, SweepRejectsBadOrder) {
   testing_util::ScratchDir scratch;
   const std::string spec = scratch.Sub("spec.yaml");
-  testing_util::WriteFile(spec, "out: x\nseeds: [1]\nruns: []\norder: random\n");
+  testing_util::WriteFile(spec,
+                          "out: x\nseeds: [1]\nruns: []\norder: random\n");
   const testing_util::CommandResult r =
       testing_util::RunCli("sweep --spec '" + spec + "'", scratch);
   EXPECT_NE(r.exit_code, 0);
@@ -317,17 +318,17 @@ TEST(Cli, SweepJobsAndThreadsFlags) {
                 "  - name: a\n    config: configs/test/tiny.yaml\n"
                 "    overrides: [eval.episodes=2, train.updates=1]\n");
   // The spec alone is refused (jobs 0); the flag replaces it.
-  EXPECT_NE(testing_util::RunCli("sweep --spec '" + spec + "'", scratch)
-                .exit_code,
-            0);
+  EXPECT_NE(
+      testing_util::RunCli("sweep --spec '" + spec + "'", scratch).exit_code,
+      0);
   const testing_util::CommandResult r = testing_util::RunCli(
       "sweep --spec '" + spec + "' --jobs 1 --threads 1", scratch);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(out + "/a/seed_1/final_eval.json"));
-  EXPECT_NE(testing_util::RunCli(
-                "sweep --spec '" + spec + "' --jobs 0", scratch)
-                .exit_code,
-            0);
+  EXPECT_NE(
+      testing_util::RunCli("sweep --spec '" + spec + "' --jobs 0", scratch)
+          .exit_code,
+      0);
 }
 
 // A run directory held by another process is refused before anything in it

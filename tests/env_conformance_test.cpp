@@ -413,6 +413,10 @@ TEST_P(EnvConformanceTest, SpecAndBufferSizes) {
   const std::set<std::string> distinct(names.begin(), names.end());
   EXPECT_EQ(distinct.size(), names.size());
   EXPECT_EQ(distinct.count(""), 0u);
+  // Trainers write metric NAME as column env_NAME, beside env_steps and
+  // env_steps_per_s.
+  EXPECT_EQ(distinct.count("steps"), 0u);
+  EXPECT_EQ(distinct.count("steps_per_s"), 0u);
   // The freshly built batch already satisfies the per-state rules.
   EXPECT_TRUE(CheckState(*env));
 }

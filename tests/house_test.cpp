@@ -422,7 +422,7 @@ TEST_F(HouseEnvTest, ArrivalBonusFreezeSuccessAndEarlyEnd) {
   env_->episode_metrics(0, m.data());
   const auto names = env_->episode_metric_names();
   EXPECT_EQ(names[0], "success");
-  EXPECT_EQ(names[1], "steps");
+  EXPECT_EQ(names[1], "steps_taken");
   EXPECT_EQ(m[0], 1.f);
   EXPECT_EQ(m[1], 3.f);
   EXPECT_EQ(m[2], 1.f);

@@ -400,7 +400,7 @@ void HouseEnv::write_observations(int e) {
 }
 
 std::vector<std::string> HouseEnv::episode_metric_names() const {
-  return {"success",         "steps",        "arrived_frac", "mean_final_dist",
+  return {"success",         "steps_taken",  "arrived_frac", "mean_final_dist",
           "mean_start_dist", "blocked_frac", "rooms"};
 }
 

@@ -23,10 +23,11 @@
 //
 // Episode end and success: an episode ends when every agent has arrived or
 // after max_steps steps; it succeeds if every agent has arrived (and, being
-// frozen, is still within arrive_dist). Episode metrics: "success", "steps"
-// (steps taken), "arrived_frac", "mean_final_dist" (mean geodesic distance to
-// the target region at the end, metres), "mean_start_dist", "blocked_frac"
-// (fraction of attempted forward moves that were blocked), "rooms".
+// frozen, is still within arrive_dist). Episode metrics: "success",
+// "steps_taken" (steps taken), "arrived_frac", "mean_final_dist" (mean geodesic
+// distance to the target region at the end, metres), "mean_start_dist",
+// "blocked_frac" (fraction of attempted forward moves that were blocked),
+// "rooms".
 //
 // Observation per agent (dense_dim = height * width * C + 2, sparse_dim =
 // number of object categories, 1 slot):

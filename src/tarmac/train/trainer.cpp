@@ -290,9 +290,8 @@ void Trainer::shard_forward(int index, int64_t update, torch::Tensor& sums) {
     torch::Tensor v = sh.value.detach().contiguous();
     const std::vector<float> values(v.data_ptr<float>(),
                                     v.data_ptr<float>() + v.numel());
-    std::vector<float> adv = gae_advantages(r.reward, r.continues, r.alive,
-                                            values, t_count, agents, gamma,
-                                            lambda);
+    std::vector<float> adv = gae_advantages(
+        r.reward, r.continues, r.alive, values, t_count, agents, gamma, lambda);
     sh.advantage = as_tensor(adv);
   } else {
     // Not gae_advantages() with lambda = 1: equal in exact arithmetic but not
@@ -497,8 +496,8 @@ double linear_schedule(double start, double final_value, int64_t update,
 
 double Trainer::entropy_coef(int64_t update) const {
   return linear_schedule(config_.get_double("train.entropy_coef"),
-                         config_.get_double("train.entropy_coef_final"),
-                         update, config_.get_int("train.updates"));
+                         config_.get_double("train.entropy_coef_final"), update,
+                         config_.get_int("train.updates"));
 }
 
 double Trainer::learning_rate(int64_t update) const {
@@ -526,6 +525,10 @@ bool Trainer::run(const std::atomic<bool>* stop) {
                                       "entropy",     "policy_loss",
                                       "value_loss",  "grad_norm"};
   for (const auto& nm : names) {
+    if (nm == "steps" || nm == "steps_per_s") {
+      throw std::logic_error("episode metric '" + nm +
+                             "' would repeat the column env_" + nm);
+    }
     if (nm != "success") columns.push_back("env_" + nm);
   }
   const bool gated = policy_->gated();
