@@ -325,6 +325,22 @@ TEST(Cli, SweepJobsAndThreadsFlags) {
       "sweep --spec '" + spec + "' --jobs 1 --threads 1", scratch);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(out + "/a/seed_1/final_eval.json"));
+  // --status starts nothing and names each run's state.
+  testing_util::WriteFile(
+      spec, "out: " + out +
+                "\nseeds: [1, 2]\nruns:\n"
+                "  - name: a\n    config: configs/test/tiny.yaml\n"
+                "    overrides: [eval.episodes=2, train.updates=1]\n");
+  const testing_util::CommandResult st =
+      testing_util::RunCli("sweep --spec '" + spec + "' --status", scratch);
+  ASSERT_EQ(st.exit_code, 0) << st.err;
+  EXPECT_NE(st.out.find("a/seed_1"), std::string::npos) << st.out;
+  EXPECT_NE(st.out.find("finished, success"), std::string::npos) << st.out;
+  EXPECT_NE(
+      st.out.find("1 finished, 0 running, 0 interrupted, 1 not started (of 2)"),
+      std::string::npos)
+      << st.out;
+  EXPECT_FALSE(std::filesystem::exists(out + "/a/seed_2"));
   EXPECT_NE(
       testing_util::RunCli("sweep --spec '" + spec + "' --jobs 0", scratch)
           .exit_code,
@@ -354,7 +370,10 @@ TEST(Cli, TrainRefusesARunDirectoryInUse) {
     EXPECT_NE(r.err.find(dir), std::string::npos) << r.err;
     EXPECT_EQ(testing_util::ReadFile(dir + "/metrics.csv"), before);
     EXPECT_THROW(DirLock again(dir), InputError);
+    EXPECT_TRUE(DirLock::held_elsewhere(dir));
   }
+  EXPECT_FALSE(DirLock::held_elsewhere(dir));
+  EXPECT_FALSE(DirLock::held_elsewhere(scratch.Sub("no_such_run")));
   // Released: the run can be resumed or replaced again.
   const testing_util::CommandResult after = testing_util::RunCli(
       "train --config configs/test/tiny.yaml --out '" + dir +

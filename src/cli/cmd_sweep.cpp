@@ -11,12 +11,16 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "cli/commands.h"
+#include "tarmac/util/dir_lock.h"
+#include "tarmac/util/file_io.h"
 #include "tarmac/util/params.h"
 #include "tarmac/util/subprocess.h"
 
@@ -96,6 +100,68 @@ std::vector<SweepRun> read_spec(const std::string& path, int jobs_flag,
   return runs;
 }
 
+// The update of the last row of `dir`/metrics.csv (0 if there is none).
+long last_logged_update(const std::string& dir) {
+  std::FILE* f = std::fopen((dir + "/metrics.csv").c_str(), "r");
+  if (f == nullptr) return 0;
+  long update = 0;
+  char line[8192];
+  bool header = true;
+  while (std::fgets(line, sizeof(line), f) != nullptr) {
+    if (header) {
+      header = false;
+      continue;
+    }
+    update = std::strtol(line, nullptr, 10);
+  }
+  std::fclose(f);
+  return update;
+}
+
+// One line per run: finished (with its final success rate), running (its
+// directory is locked) or interrupted (with the last logged update), or not
+// started; then the counts.
+void print_status(const std::vector<SweepRun>& runs) {
+  size_t finished = 0, running = 0, partial = 0;
+  for (const SweepRun& r : runs) {
+    std::string state = "not started";
+    if (std::filesystem::exists(r.dir + "/final_eval.json")) {
+      ++finished;
+      state = "finished";
+      const auto eval = nlohmann::json::parse(
+          read_text_file(r.dir + "/final_eval.json"), nullptr, false);
+      if (eval.is_object() && eval.contains("success_rate") &&
+          eval["success_rate"].is_number()) {
+        char buf[64];
+        std::snprintf(buf, sizeof(buf), ", success %.1f%%",
+                      100.0 * eval["success_rate"].get<double>());
+        state += buf;
+      } else {
+        state += " (final_eval.json unreadable)";
+      }
+    } else if (DirLock::held_elsewhere(r.dir)) {
+      ++running;
+      state = "running, update " + std::to_string(last_logged_update(r.dir));
+    } else if (std::filesystem::exists(r.dir + "/checkpoint.pt")) {
+      ++partial;
+      long total = 0;
+      try {
+        const auto cfg = YAML::LoadFile(r.dir + "/config.yaml");
+        total = cfg["train"]["updates"].as<long>();
+      } catch (const YAML::Exception&) {
+      }
+      state =
+          "interrupted, update " + std::to_string(last_logged_update(r.dir));
+      if (total > 0) state += " of " + std::to_string(total);
+    }
+    std::printf("%-50s %s\n", r.dir.c_str(), state.c_str());
+  }
+  std::printf(
+      "%zu finished, %zu running, %zu interrupted, %zu not started (of %zu)\n",
+      finished, running, partial, runs.size() - finished - running - partial,
+      runs.size());
+}
+
 }  // namespace
 
 void add_sweep_command(CLI::App& app) {
@@ -116,9 +182,16 @@ void add_sweep_command(CLI::App& app) {
                   "threads of each run (default: 1 when jobs > 1, else the "
                   "config's train.threads); results do not depend on it")
       ->check(CLI::PositiveNumber);
+  auto status = std::make_shared<bool>(false);
+  cmd->add_flag("--status", *status,
+                "print the state of every run and exit (starts nothing)");
   cmd->callback([=] {
     int jobs = 2;
     std::vector<SweepRun> runs = read_spec(*spec, *jobs_flag, &jobs);
+    if (*status) {
+      print_status(runs);
+      return;
+    }
     // Parallel runs already fill the cores.
     const int threads = *threads_flag > 0 ? *threads_flag : (jobs > 1 ? 1 : 0);
     const std::string exe = self_executable();

@@ -45,6 +45,15 @@ DirLock::DirLock(const std::string& dir) {
   }
 }
 
+bool DirLock::held_elsewhere(const std::string& dir) {
+  const std::string path = dir + "/.lock";
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
+  ::close(fd);  // also drops the lock if this probe took it
+  return held;
+}
+
 DirLock::~DirLock() {
   if (fd_ >= 0) ::close(fd_);
 }

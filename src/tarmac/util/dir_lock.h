@@ -16,6 +16,10 @@ class DirLock {
   // directory (and the pid written by the holder) if another process holds it.
   explicit DirLock(const std::string& dir);
   ~DirLock();
+
+  // True if another process holds the lock of `dir` now (false when `dir` or
+  // its lock file does not exist); creates nothing.
+  static bool held_elsewhere(const std::string& dir);
   DirLock(const DirLock&) = delete;
   DirLock& operator=(const DirLock&) = delete;
 
