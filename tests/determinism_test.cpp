@@ -292,10 +292,32 @@ TEST(Determinism, ResumeFromMidRunCheckpointMatchesUninterruptedRun) {
     json_out << row.dump() << "\n";
   }
   ASSERT_EQ(data_rows(b + "/metrics.csv"), 5);
+  // As if the first 4 updates had taken 1000 s of training.
+  std::vector<std::string> csv = split(ReadFile(b + "/metrics.csv"), '\n');
+  const std::vector<std::string> header = split(csv[0], ',');
+  const size_t wall_col =
+      std::find(header.begin(), header.end(), "wall_time_s") - header.begin();
+  ASSERT_LT(wall_col, header.size());
+  std::vector<std::string> row4 = split(csv[4], ',');
+  ASSERT_EQ(row4[0], "4");
+  row4[wall_col] = "1000";
+  csv[4] = "";
+  for (size_t i = 0; i < row4.size(); ++i) csv[4] += (i ? "," : "") + row4[i];
+  {
+    std::ofstream out(b + "/metrics.csv", std::ios::trunc);
+    for (const std::string& line : csv) out << line << "\n";
+  }
 
   resume(b);
   expect_same_run(dir.Sub("a"), b);
   EXPECT_EQ(data_rows(b + "/metrics.csv"), 6);
+  // The resumed rows count the training time from the start of the run.
+  csv = split(ReadFile(b + "/metrics.csv"), '\n');
+  for (int update : {5, 6}) {
+    const std::vector<std::string> row = split(csv[update], ',');
+    ASSERT_EQ(row[0], std::to_string(update));
+    EXPECT_GE(std::stod(row[wall_col]), 1000.0) << "update " << update;
+  }
 }
 
 TEST(Determinism, ResumingACompletedRunChangesNothing) {

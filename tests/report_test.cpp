@@ -117,6 +117,23 @@ TEST(Report, DefaultGroupNameUsesTheSweepLayout) {
   EXPECT_EQ(default_group_name("runs/seed_x"), "seed_x");
 }
 
+// A log whose clock restarted at a resume (wall_time_s 10, 20, then 5, 15)
+// took 20 + 15 s; a continuous one, its last value.
+TEST(Report, TrainingTimeAddsTheSegmentsOfARestartedClock) {
+  ScratchDir scratch;
+  const std::string dir = scratch.Sub("run");
+  fs::create_directories(dir);
+  WriteFile(
+      dir + "/metrics.csv",
+      "update,env_steps,wall_time_s\n1,10,10\n2,20,20\n3,30,5\n4,40,15\n");
+  EXPECT_DOUBLE_EQ(load_run(dir).training_time_s(), 35.0);
+  WriteFile(dir + "/metrics.csv",
+            "update,env_steps,wall_time_s\n1,10,10\n2,20,20\n3,30,25\n");
+  EXPECT_DOUBLE_EQ(load_run(dir).training_time_s(), 25.0);
+  WriteFile(dir + "/metrics.csv", "update,env_steps\n1,10\n");
+  EXPECT_TRUE(std::isnan(load_run(dir).training_time_s()));
+}
+
 TEST(Report, GroupsSeedsAndComputesTheStatistics) {
   ScratchDir scratch;
   const Report report = build_report(load_all(write_sweep(scratch)), {});

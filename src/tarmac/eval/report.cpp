@@ -194,7 +194,7 @@ Report build_report(const std::vector<RunData>& runs,
       const auto seed = run->config.find("seed");
       group.runs.push_back(
           {run->dir, seed == run->config.end() ? "" : seed->second, it->second,
-           run->last_metric(kStepsColumn), run->last_metric("wall_time_s")});
+           run->last_metric(kStepsColumn), run->training_time_s()});
       curve_runs.push_back(run);
     }
     if (group.runs.empty()) {

@@ -36,7 +36,7 @@ struct RunResult {
   std::string seed;        // config `seed`, or "" when the run has no config
   double value = 0;        // the report metric
   double env_steps = 0;    // last env_steps of metrics.csv (NaN if missing)
-  double wall_time_s = 0;  // last wall_time_s of metrics.csv (NaN if missing)
+  double wall_time_s = 0;  // RunData::training_time_s() (NaN if missing)
 };
 
 // A group's learning curve on a common env_steps grid. At each step the mean

@@ -138,6 +138,16 @@ double RunData::last_metric(const std::string& name) const {
   return it->second.back();
 }
 
+double RunData::training_time_s() const {
+  const auto it = metrics.find("wall_time_s");
+  if (it == metrics.end() || it->second.empty()) return std::nan("");
+  const std::vector<double>& wall = it->second;
+  double before_resumes = 0;
+  for (size_t i = 1; i < wall.size(); ++i)
+    if (wall[i] < wall[i - 1]) before_resumes += wall[i - 1];
+  return before_resumes + wall.back();
+}
+
 const std::string& RunData::config_value(const std::string& key) const {
   if (config.empty()) {
     throw InputError(dir + " has no config.yaml, needed for the key '" + key +

@@ -31,6 +31,11 @@ struct RunData {
   // The last value of column `name`, or NaN when the column is missing or
   // empty.
   double last_metric(const std::string& name) const;
+  // The run's training time in seconds from the wall_time_s column: its last
+  // value, plus the value before every fall of the column (logs of resumed
+  // runs written before resumes kept the clock restarted it from 0); NaN
+  // when the column is missing or empty.
+  double training_time_s() const;
   // The config value of `key`; throws InputError naming config.yaml (or its
   // absence) when the key is missing.
   const std::string& config_value(const std::string& key) const;

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "tarmac/envs/registry.h"
 #include "tarmac/eval/evaluate.h"
@@ -482,6 +484,24 @@ UpdateStats Trainer::train_update(int64_t update, bool stop_requested) {
 
 namespace {
 
+// Column `column` of the last row of the CSV at `path` (0 if there is no row),
+// which after a resume is the row of the checkpoint's update.
+double last_csv_value(const std::string& path, const std::string& column) {
+  std::ifstream in(path);
+  std::string header, line, last;
+  if (!std::getline(in, header)) return 0.0;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  if (last.empty()) return 0.0;
+  std::vector<std::string> names, values;
+  std::stringstream hs(header), vs(last);
+  for (std::string f; std::getline(hs, f, ',');) names.push_back(f);
+  for (std::string f; std::getline(vs, f, ',');) values.push_back(f);
+  for (size_t i = 0; i < names.size() && i < values.size(); ++i)
+    if (names[i] == column) return std::strtod(values[i].c_str(), nullptr);
+  return 0.0;
+}
+
 // Linear interpolation from `start` at update 0 to `final_value` at the last
 // update; a negative `final_value` means constant.
 double linear_schedule(double start, double final_value, int64_t update,
@@ -547,6 +567,11 @@ bool Trainer::run(const std::atomic<bool>* stop) {
   UpdateStats acc;
   acc.env_metrics.assign(names.size(), 0.0);
   int64_t acc_updates = 0;
+  // A resumed run's wall_time_s continues from the checkpoint's row, so that
+  // it is the training time of the whole run.
+  const double wall_before =
+      root && resume_ ? last_csv_value(out_dir_ + "/metrics.csv", "wall_time_s")
+                      : 0.0;
   auto interval_start = std::chrono::steady_clock::now();
   const auto run_start = interval_start;
   int64_t update = start_update_;
@@ -574,7 +599,7 @@ bool Trainer::run(const std::atomic<bool>* stop) {
       const double secs =
           std::chrono::duration<double>(now - interval_start).count();
       const double wall =
-          std::chrono::duration<double>(now - run_start).count();
+          wall_before + std::chrono::duration<double>(now - run_start).count();
       std::vector<double> row = {double(update),
                                  double(env_steps_),
                                  acc.episodes,
