@@ -39,8 +39,10 @@ using testing_util::ScratchDir;
 using testing_util::TinyConfigPath;
 using Clock = std::chrono::steady_clock;
 
-// Timeout of the fault tests: small, but above a loaded machine's hiccups.
-constexpr int kTimeoutS = 5;
+// Timeout of the fault tests: small, but above a loaded machine's hiccups
+// (5 s was not: under a load of 5 on 2 cores rank 1 once gave up on rank 0's
+// store before rank 0 had started serving it).
+constexpr int kTimeoutS = 10;
 // Updates of the runs that are killed midway: enough that they are still
 // running when their first checkpoint appears.
 const std::vector<std::string> kLongRun = {
