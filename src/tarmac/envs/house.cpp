@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "tarmac/envs/action_check.h"
+#include "tarmac/envs/registration.h"
 
 namespace tarmac {
 namespace {
@@ -169,18 +170,12 @@ Params house_params() {
 }
 
 EnvRegistration house_registration() {
-  EnvRegistration reg;
-  reg.name = "house";
-  reg.description =
+  return registration_of<HouseEnv>(
+      "house",
       "first-person navigation in procedural multi-room houses (stands in "
       "for House3D, TarMAC 5.3): agents seeing ray-cast RGB frames find the "
-      "goal object (fireplace)";
-  reg.params = house_params;
-  reg.create = [](const Params& params,
-                  int num_envs) -> std::unique_ptr<BatchedEnv> {
-    return std::make_unique<HouseEnv>(params, num_envs);
-  };
-  return reg;
+      "goal object (fireplace)",
+      house_params);
 }
 
 HouseEnv::HouseEnv(const Params& params, int num_envs)

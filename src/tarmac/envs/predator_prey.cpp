@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "tarmac/envs/action_check.h"
+#include "tarmac/envs/registration.h"
 
 namespace tarmac {
 namespace {
@@ -107,17 +108,11 @@ Params predator_prey_params() {
 }
 
 EnvRegistration predator_prey_registration() {
-  EnvRegistration reg;
-  reg.name = "predator_prey";
-  reg.description =
+  return registration_of<PredatorPreyEnv>(
+      "predator_prey",
       "Predator-Prey (IC3Net): predators with limited vision search a grid "
-      "for a stationary prey";
-  reg.params = predator_prey_params;
-  reg.create = [](const Params& params,
-                  int num_envs) -> std::unique_ptr<BatchedEnv> {
-    return std::make_unique<PredatorPreyEnv>(params, num_envs);
-  };
-  return reg;
+      "for a stationary prey",
+      predator_prey_params);
 }
 
 PredatorPreyEnv::PredatorPreyEnv(const Params& params, int num_envs) {

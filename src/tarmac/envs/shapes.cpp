@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "tarmac/envs/action_check.h"
+#include "tarmac/envs/registration.h"
 
 namespace tarmac {
 namespace {
@@ -93,17 +94,11 @@ Params shapes_params() {
 }
 
 EnvRegistration shapes_registration() {
-  EnvRegistration reg;
-  reg.name = "shapes";
-  reg.description =
+  return registration_of<ShapesEnv>(
+      "shapes",
       "SHAPES cooperative navigation (TarMAC 5.1): agents seeing 5x5 patches "
-      "of a shapes image move to shapes matching their goals";
-  reg.params = shapes_params;
-  reg.create = [](const Params& params,
-                  int num_envs) -> std::unique_ptr<BatchedEnv> {
-    return std::make_unique<ShapesEnv>(params, num_envs);
-  };
-  return reg;
+      "of a shapes image move to shapes matching their goals",
+      shapes_params);
 }
 
 ShapesEnv::ShapesEnv(const Params& params, int num_envs) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "tarmac/envs/action_check.h"
+#include "tarmac/envs/registration.h"
 
 namespace tarmac {
 namespace {
@@ -95,18 +96,12 @@ Params traffic_junction_params() {
 }
 
 EnvRegistration traffic_junction_registration() {
-  EnvRegistration reg;
-  reg.name = "traffic_junction";
-  reg.description =
+  return registration_of<TrafficJunctionEnv>(
+      "traffic_junction",
       "Traffic Junction (IC3Net): cars on fixed routes gas or brake to cross "
       "junctions without "
-      "collisions";
-  reg.params = traffic_junction_params;
-  reg.create = [](const Params& params,
-                  int num_envs) -> std::unique_ptr<BatchedEnv> {
-    return std::make_unique<TrafficJunctionEnv>(params, num_envs);
-  };
-  return reg;
+      "collisions",
+      traffic_junction_params);
 }
 
 TrafficJunctionEnv::TrafficJunctionEnv(const Params& params, int num_envs)
