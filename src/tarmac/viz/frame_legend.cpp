@@ -1,5 +1,6 @@
 #include "tarmac/viz/frame_legend.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "tarmac/viz/agent_glyphs.h"
@@ -139,7 +140,12 @@ int draw_frame_legend(Image* image, int x, int y, int width,
     }
   }
   col.gap(kEntryGap);
-  col.text("alive: id goal action p", kText, /*indent=*/false);
+  // Predator-Prey agents have no goal: no goal column then.
+  const bool goals =
+      std::any_of(agents.begin(), agents.end(),
+                  [](const LegendAgentRow& row) { return !row.goal.empty(); });
+  col.text(goals ? "alive: id goal action p" : "alive: id action p", kText,
+           /*indent=*/false);
   // Large teams get two columns, so that the legend stays about as tall as
   // the map.
   const int columns = legend.max_agents > kOneColumnAgents ? 2 : 1;
@@ -149,7 +155,8 @@ int draw_frame_legend(Image* image, int x, int y, int width,
   for (size_t k = 0; k < agents.size(); ++k) {
     const LegendAgentRow& row = agents[k];
     std::string line = row.id < 10 ? " " : "";
-    line += std::to_string(row.id) + " " + row.goal;
+    line += std::to_string(row.id);
+    if (goals) line += " " + (row.goal.empty() ? "-" : row.goal);
     if (row.action >= 0) {
       const size_t a = static_cast<size_t>(row.action);
       line += " " + (a < legend.action_names.size() ? legend.action_names[a]
