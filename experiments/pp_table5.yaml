@@ -6,9 +6,9 @@
 # order: seeds, so that an unfinished sweep still has whole rows.
 # Run from the repository root:  ./build/tarmac sweep --spec experiments/pp_table5.yaml
 # Report (one per setting, metric: steps taken, lower is better):
-#   ./build/tarmac report runs/pp/easy_*/seed_* --out results/pp_easy --metric steps_taken \
+#   ./build/tarmac report results/runs/pp/easy_*/seed_* --out results/pp_easy --metric steps_taken \
 #       --curve-metric env_steps_taken --paper-file experiments/paper_pp.yaml
-out: runs/pp
+out: results/runs/pp
 jobs: 2
 order: seeds
 seeds: [1, 2, 3]

@@ -4,9 +4,9 @@
 # 30x30 and 9.6M on 50x50 (the configs' 10000 / 15000 updates of 16 environments are about the
 # same frame counts). The paper's runs used far more (the original code's default is 1e9 frames).
 # Run from the repository root:  ./build/tarmac sweep --spec experiments/shapes_table2.yaml
-# Report:  ./build/tarmac report runs/shapes/*/seed_* --out results/shapes \
+# Report:  ./build/tarmac report results/runs/shapes/*/seed_* --out results/shapes \
 #              --paper-file experiments/paper_shapes.yaml
-out: runs/shapes
+out: results/runs/shapes
 jobs: 2
 order: seeds
 seeds: [1, 2, 3, 4, 5]

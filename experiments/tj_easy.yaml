@@ -2,9 +2,9 @@
 # updates (9000 updates, 2.88M environment steps): at 3000 updates the learning curves still rise
 # (results/traffic_junction.md), and TarMAC 1-round seed 5 went from 87.4% to 99.9%.
 # Run from the repository root:  ./build/tarmac sweep --spec experiments/tj_easy.yaml
-# Report:  ./build/tarmac report runs/tj_easy_9k/*/seed_* --out results/tj_easy_9k \
+# Report:  ./build/tarmac report results/runs/tj_easy_9k/*/seed_* --out results/tj_easy_9k \
 #              --paper-file experiments/paper_tj_easy.yaml
-out: runs/tj_easy_9k
+out: results/runs/tj_easy_9k
 jobs: 2
 order: seeds
 seeds: [1, 2, 3, 4, 5]

@@ -2,9 +2,9 @@
 # the first complete easy table (results/traffic_junction.md). experiments/tj_easy.yaml is the
 # same at 9000 updates.
 # Run from the repository root:  ./build/tarmac sweep --spec experiments/tj_easy_3k.yaml
-# Report:  ./build/tarmac report runs/tj_easy/*/seed_* --out results/tj_easy \
+# Report:  ./build/tarmac report results/runs/tj_easy/*/seed_* --out results/tj_easy \
 #              --paper-file experiments/paper_tj_easy.yaml
-out: runs/tj_easy
+out: results/runs/tj_easy
 jobs: 2
 seeds: [1, 2, 3, 4, 5]
 runs:

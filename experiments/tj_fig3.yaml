@@ -1,7 +1,7 @@
 # Figure 3, Traffic Junction hard: message value size x rounds, one seed each. Value size 32 is the
-# default config, so those two points are runs/tj_hard/tarmac{1,2}/seed_1 of experiments/tj_hard.yaml.
+# default config, so those two points are results/runs/tj_hard/tarmac{1,2}/seed_1 of experiments/tj_hard.yaml.
 # Run from the repository root:  ./build/tarmac sweep --spec experiments/tj_fig3.yaml
-out: runs/tj_fig3
+out: results/runs/tj_fig3
 jobs: 1
 seeds: [1]
 runs:

@@ -1,7 +1,7 @@
 # Table 3, Traffic Junction hard: 4 methods x 3 seeds (5 for easy; hard is limited by compute,
 # about 1 hour per run per core). tarmac2 first: it is the headline number and the shipped model.
 # Run from the repository root:  ./build/tarmac sweep --spec experiments/tj_hard.yaml
-out: runs/tj_hard
+out: results/runs/tj_hard
 jobs: 2
 # One seed of every method before the next seed, so that a partial sweep already compares them.
 order: seeds

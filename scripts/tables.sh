@@ -23,21 +23,21 @@ report() { "$tarmac" report "$@" > /dev/null; }
 for spec in "${specs[@]}"; do
   case "$spec" in
     *shapes_table2.yaml)
-      report runs/shapes/*/seed_* --out results/shapes --paper-file experiments/paper_shapes.yaml ;;
+      report results/runs/shapes/*/seed_* --out results/shapes --paper-file experiments/paper_shapes.yaml ;;
     *pp_table5.yaml)
       for s in easy medium hard; do
-        report runs/pp/${s}_*/seed_* --out results/pp_$s --metric steps_taken \
+        report results/runs/pp/${s}_*/seed_* --out results/pp_$s --metric steps_taken \
           --curve-metric env_steps_taken --paper-file experiments/paper_pp.yaml
       done ;;
     *house_table4.yaml)
-      report runs/house/*/seed_* --out results/house --paper-file experiments/paper_house.yaml
-      report runs/house/*/seed_* --out results/house_steps --metric steps_taken \
+      report results/runs/house/*/seed_* --out results/house --paper-file experiments/paper_house.yaml
+      report results/runs/house/*/seed_* --out results/house_steps --metric steps_taken \
         --curve-metric env_steps_taken ;;
     *tj_hard.yaml)
-      report runs/tj_hard/*/seed_* --out results/tj_hard --paper-file experiments/paper_tj_hard.yaml ;;
+      report results/runs/tj_hard/*/seed_* --out results/tj_hard --paper-file experiments/paper_tj_hard.yaml ;;
     *tj_fig3.yaml)
       # Value size 32 is the default config: the hard sweep's seed-1 TarMAC runs.
-      report runs/tj_fig3/*/seed_* runs/tj_hard/tarmac1/seed_1 runs/tj_hard/tarmac2/seed_1 \
+      report results/runs/tj_fig3/*/seed_* results/runs/tj_hard/tarmac1/seed_1 results/runs/tj_hard/tarmac2/seed_1 \
         --out results/tj_fig3 --group-by model.value_dim,model.rounds \
         --xy-plot model.value_dim,model.rounds ;;
   esac
