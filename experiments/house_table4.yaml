@@ -1,8 +1,8 @@
 # Table 4, house navigation find[fireplace] (4 agents; stands in for House3D): {none, mean,
 # tarmac} x 3 seeds, at a budget this machine allows. Overrides: 32x32 frames with a matching
 # conv encoder (16:4:2,32:3:2,32:3:2: 32x32 -> 15x15 -> 7x7 -> 3x3), about twice the speed of the
-# configs' 64x64 (docs/house_nav.md), and 450 updates of 4 episodes (at most 0.9M environment
-# steps, about 32 min of one core per run, so that the 9 runs fit one session of the 2 cores). The 500-step limit and every rule are the configs'.
+# configs' 64x64 (docs/house_nav.md), and 600 updates of 4 episodes (at most 1.2M environment
+# steps, about 26 min of one core per run with two runs sharing the idle 2 cores, so that the 9 runs fit one session). The 500-step limit and every rule are the configs'.
 # Run from the repository root:  ./build/tarmac sweep --spec experiments/house_table4.yaml
 # Report (success, then steps):
 #   ./build/tarmac report results/runs/house/*/seed_* --out results/house --paper-file experiments/paper_house.yaml
@@ -14,10 +14,10 @@ seeds: [1, 2, 3]
 runs:
   - name: none
     config: configs/house/none.yaml
-    overrides: [env.width=32, env.height=32, model.image=32x32x3, "model.conv_layers=16:4:2,32:3:2,32:3:2", train.updates=450, train.checkpoint_interval=20]
+    overrides: [env.width=32, env.height=32, model.image=32x32x3, "model.conv_layers=16:4:2,32:3:2,32:3:2", train.updates=600, train.checkpoint_interval=20]
   - name: mean
     config: configs/house/mean.yaml
-    overrides: [env.width=32, env.height=32, model.image=32x32x3, "model.conv_layers=16:4:2,32:3:2,32:3:2", train.updates=450, train.checkpoint_interval=20]
+    overrides: [env.width=32, env.height=32, model.image=32x32x3, "model.conv_layers=16:4:2,32:3:2,32:3:2", train.updates=600, train.checkpoint_interval=20]
   - name: tarmac
     config: configs/house/tarmac.yaml
-    overrides: [env.width=32, env.height=32, model.image=32x32x3, "model.conv_layers=16:4:2,32:3:2,32:3:2", train.updates=450, train.checkpoint_interval=20]
+    overrides: [env.width=32, env.height=32, model.image=32x32x3, "model.conv_layers=16:4:2,32:3:2,32:3:2", train.updates=600, train.checkpoint_interval=20]

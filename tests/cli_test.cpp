@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "tarmac/util/dir_lock.h"
 #include "test_util.h"
@@ -233,16 +234,26 @@ TEST(Cli, TrainRefusesToReplaceARunWithoutForce) {
 namespace tarmac {
 namespace {
 
+// A sweep spec writing to `out`: `head` (jobs, order, seeds lines) and one run
+// of the tiny config per name in `names`, each with `overrides`.
+std::string tiny_sweep_spec(const std::string& out, const std::string& head,
+                            const std::vector<std::string>& names,
+                            const std::string& overrides) {
+  std::string spec = "out: " + out + "\n" + head + "runs:\n";
+  for (const auto& name : names) {
+    spec += "  - name: " + name + "\n    config: configs/test/tiny.yaml\n" +
+            "    overrides: [" + overrides + "]\n";
+  }
+  return spec;
+}
+
 // A sweep runs every config x seed, skips finished runs and resumes the others.
 TEST(Cli, SweepRunsSkipsAndResumes) {
   testing_util::ScratchDir scratch;
   const std::string out = scratch.Sub("sweep");
   const std::string spec = scratch.Sub("spec.yaml");
-  testing_util::WriteFile(
-      spec, "out: " + out +
-                "\njobs: 2\nseeds: [1, 2]\nruns:\n"
-                "  - name: tiny\n    config: configs/test/tiny.yaml\n"
-                "    overrides: [eval.episodes=4]\n");
+  testing_util::WriteFile(spec, tiny_sweep_spec(out, "jobs: 2\nseeds: [1, 2]\n",
+                                                {"tiny"}, "eval.episodes=4"));
   const testing_util::CommandResult first =
       testing_util::RunCli("sweep --spec '" + spec + "'", scratch);
   ASSERT_EQ(first.exit_code, 0) << first.err;
@@ -270,12 +281,8 @@ TEST(Cli, SweepOrderBySeedsRunsEveryConfigOfASeedFirst) {
   const std::string out = scratch.Sub("sweep");
   const std::string spec = scratch.Sub("spec.yaml");
   testing_util::WriteFile(
-      spec, "out: " + out +
-                "\njobs: 1\norder: seeds\nseeds: [1, 2]\nruns:\n"
-                "  - name: a\n    config: configs/test/tiny.yaml\n"
-                "    overrides: [eval.episodes=2, train.updates=1]\n"
-                "  - name: b\n    config: configs/test/tiny.yaml\n"
-                "    overrides: [eval.episodes=2, train.updates=1]\n");
+      spec, tiny_sweep_spec(out, "jobs: 1\norder: seeds\nseeds: [1, 2]\n",
+                            {"a", "b"}, "eval.episodes=2, train.updates=1"));
   const testing_util::CommandResult r =
       testing_util::RunCli("sweep --spec '" + spec + "'", scratch);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -312,11 +319,9 @@ TEST(Cli, SweepJobsAndThreadsFlags) {
   testing_util::ScratchDir scratch;
   const std::string out = scratch.Sub("sweep");
   const std::string spec = scratch.Sub("spec.yaml");
-  testing_util::WriteFile(
-      spec, "out: " + out +
-                "\njobs: 0\nseeds: [1]\nruns:\n"
-                "  - name: a\n    config: configs/test/tiny.yaml\n"
-                "    overrides: [eval.episodes=2, train.updates=1]\n");
+  testing_util::WriteFile(spec,
+                          tiny_sweep_spec(out, "jobs: 0\nseeds: [1]\n", {"a"},
+                                          "eval.episodes=2, train.updates=1"));
   // The spec alone is refused (jobs 0); the flag replaces it.
   EXPECT_NE(
       testing_util::RunCli("sweep --spec '" + spec + "'", scratch).exit_code,
@@ -326,11 +331,9 @@ TEST(Cli, SweepJobsAndThreadsFlags) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(out + "/a/seed_1/final_eval.json"));
   // --status starts nothing and names each run's state.
-  testing_util::WriteFile(
-      spec, "out: " + out +
-                "\nseeds: [1, 2]\nruns:\n"
-                "  - name: a\n    config: configs/test/tiny.yaml\n"
-                "    overrides: [eval.episodes=2, train.updates=1]\n");
+  testing_util::WriteFile(spec,
+                          tiny_sweep_spec(out, "seeds: [1, 2]\n", {"a"},
+                                          "eval.episodes=2, train.updates=1"));
   const testing_util::CommandResult st =
       testing_util::RunCli("sweep --spec '" + spec + "' --status", scratch);
   ASSERT_EQ(st.exit_code, 0) << st.err;
@@ -345,6 +348,36 @@ TEST(Cli, SweepJobsAndThreadsFlags) {
       testing_util::RunCli("sweep --spec '" + spec + "' --jobs 0", scratch)
           .exit_code,
       0);
+}
+
+// Two sweeps of one spec share it: a run whose directory another process
+// holds is skipped, not started a second time, and the sweep still succeeds.
+TEST(Cli, SweepLeavesRunsLockedByAnotherProcessToIt) {
+  testing_util::ScratchDir scratch;
+  const std::string out = scratch.Sub("sweep");
+  const std::string spec = scratch.Sub("spec.yaml");
+  testing_util::WriteFile(
+      spec, tiny_sweep_spec(out, "jobs: 1\nseeds: [1, 2]\n", {"a"},
+                            "eval.episodes=2, train.updates=1"));
+  {
+    DirLock held(out + "/a/seed_1");
+    const testing_util::CommandResult r =
+        testing_util::RunCli("sweep --spec '" + spec + "'", scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("a/seed_1: running in another process, skipped"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("1 running in another process"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out + "/a/seed_1/metrics.csv"));
+    EXPECT_TRUE(std::filesystem::exists(out + "/a/seed_2/final_eval.json"));
+  }
+  const testing_util::CommandResult after =
+      testing_util::RunCli("sweep --spec '" + spec + "'", scratch);
+  ASSERT_EQ(after.exit_code, 0) << after.err;
+  EXPECT_NE(after.err.find("a/seed_1: starting"), std::string::npos)
+      << after.err;
+  EXPECT_TRUE(std::filesystem::exists(out + "/a/seed_1/final_eval.json"));
 }
 
 // A run directory held by another process is refused before anything in it

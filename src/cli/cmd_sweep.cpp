@@ -1,7 +1,8 @@
 // `tarmac sweep --spec FILE`: runs a grid of configs x seeds as child `tarmac
 // train` processes, up to `jobs` at a time, each in its own run directory.
 // Finished runs (final_eval.json present) are skipped, interrupted ones resumed
-// from their checkpoint; Ctrl-C is passed on to the children, which stop after
+// from their checkpoint, and runs another process holds (their directory is
+// locked) are left to it; Ctrl-C is passed on to the children, which stop after
 // their current update without damaging their last checkpoint.
 #include <signal.h>
 #include <sys/wait.h>
@@ -197,7 +198,7 @@ void add_sweep_command(CLI::App& app) {
     const std::string exe = self_executable();
     catch_interrupts(on_sweep_signal);
     std::map<pid_t, size_t> running;
-    size_t next = 0, done = 0, skipped = 0, failed = 0;
+    size_t next = 0, done = 0, skipped = 0, failed = 0, elsewhere = 0;
     while (next < runs.size() || !running.empty()) {
       while (!g_interrupted && next < runs.size() &&
              static_cast<int>(running.size()) < jobs) {
@@ -205,6 +206,15 @@ void add_sweep_command(CLI::App& app) {
         if (std::filesystem::exists(r.dir + "/final_eval.json")) {
           ++skipped;
           std::fprintf(stderr, "[sweep] %s: finished, skipped\n",
+                       r.dir.c_str());
+          continue;
+        }
+        // Another sweep (or a hand-started train) is on it: leave it to that
+        // process, so that two sweeps of one spec share its runs.
+        if (DirLock::held_elsewhere(r.dir)) {
+          ++elsewhere;
+          std::fprintf(stderr,
+                       "[sweep] %s: running in another process, skipped\n",
                        r.dir.c_str());
           continue;
         }
@@ -240,9 +250,9 @@ void add_sweep_command(CLI::App& app) {
           ok ? "done" : "stopped or failed (run the sweep again to resume)");
     }
     std::fprintf(stderr,
-                 "[sweep] %zu done, %zu skipped, %zu stopped or failed, %zu "
-                 "not started\n",
-                 done, skipped, failed, runs.size() - next);
+                 "[sweep] %zu done, %zu skipped, %zu running in another "
+                 "process, %zu stopped or failed, %zu not started\n",
+                 done, skipped, elsewhere, failed, runs.size() - next);
     if (failed > 0 || g_interrupted)
       throw std::runtime_error("sweep incomplete");
   });
