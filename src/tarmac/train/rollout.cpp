@@ -130,9 +130,12 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env,
     r.alive.insert(r.alive.end(), alive.begin(), alive.end());
     env.step(actions.data());
     for (size_t k = 0; k < agents; ++k) {
-      const float rew = env.reward()[k];
+      // A finished environment is left untouched by step(), so its reward
+      // buffer still holds its last step's rewards: count only agents that
+      // acted, as the training rewards do.
+      const float rew = alive[k] > 0 ? env.reward()[k] : 0.f;
       r.episode_reward[k / n] += rew;
-      r.reward.push_back(alive[k] > 0 ? rew : 0.f);
+      r.reward.push_back(rew);
       r.continues.push_back(
           alive[k] > 0 && env.alive()[k] && !env.spawned()[k] ? 1.f : 0.f);
     }

@@ -29,7 +29,7 @@ struct Rollout {
       reward;  // [T][E][N]: reward of the step, for agents that acted
   std::vector<float> continues;  // [T][E][N]: same agent still acting at t + 1
   std::vector<float>
-      episode_reward;  // [E]: sum of all agents' rewards over the episode
+      episode_reward;  // [E]: sum of `reward` over the episode's steps
   // [T][E][N]: IC3Net gate action (1: communicate) of agents that acted, 0
   // otherwise; empty without a gated policy. log_prob and entropy then
   // include the gate's (IC3Net's multi-head log-density and entropy).
