@@ -32,7 +32,10 @@ for spec in "${specs[@]}"; do
     *house_table4.yaml)
       report results/runs/house/*/seed_* --out results/house --paper-file experiments/paper_house.yaml
       report results/runs/house/*/seed_* --out results/house_steps --metric steps_taken \
-        --curve-metric env_steps_taken ;;
+        --curve-metric env_steps_taken
+      report results/runs/house/*/seed_* --out results/house_arrived --metric arrived_frac \
+        --curve-metric env_arrived_frac
+      python3 scripts/house_table.py results/runs/house > results/house/table4.md ;;
     *tj_hard.yaml)
       report results/runs/tj_hard/*/seed_* --out results/tj_hard --paper-file experiments/paper_tj_hard.yaml ;;
     *tj_fig3.yaml)
