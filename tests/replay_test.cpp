@@ -190,10 +190,13 @@ TEST(Replay, RecordedEpisodeMatchesTheEnvironmentAndTheModel) {
         }
       }
       env->step(actions.data());
+      // The step's reward is that of the agents that acted (a car entering
+      // on an occupied cell is charged -10 by the environment, not by the
+      // rewards training sees).
       double reward = 0;
       for (int i = 0; i < n; ++i) {
-        reward += env->reward()[i];
         if (step.agents[i].alive) {
+          reward += env->reward()[i];
           EXPECT_FLOAT_EQ(step.agents[i].reward, env->reward()[i]);
         }
       }

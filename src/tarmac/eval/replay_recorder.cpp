@@ -52,9 +52,10 @@ class BatchRecorder {
       step.agents = std::move(slots_[e].agents);
       for (int i = 0; i < s.max_agents; ++i) {
         const size_t k = static_cast<size_t>(e) * s.max_agents + i;
-        step.reward += env_.reward()[k];
         ReplayAgent& a = step.agents[i];
         if (!a.alive) continue;
+        // As in training: only agents that acted at t are paid for it.
+        step.reward += env_.reward()[k];
         ++step.n_active;
         step.attention_ids.push_back(i);
         a.action = actions[k];
