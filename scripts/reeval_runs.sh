@@ -22,7 +22,7 @@ for dir in "$@"; do
   [ "$greedy" = "true" ] && flags+=(--greedy)
   echo "[reeval] $dir: $episodes episodes, seed $seed ${flags[*]:-}" >&2
   "$tarmac" eval --checkpoint "$dir/checkpoint.pt" --episodes "$episodes" --seed "$seed" --json \
-    --num-envs "${NUM_ENVS:-100}" "${flags[@]}" > "$dir/final_eval.json.tmp"
+    --num-envs "${NUM_ENVS:-100}" --threads "${THREADS:-1}" "${flags[@]}" > "$dir/final_eval.json.tmp"
   [ -f "$dir/final_eval.before_reeval.json" ] ||
     cp "$dir/final_eval.json" "$dir/final_eval.before_reeval.json"
   mv "$dir/final_eval.json.tmp" "$dir/final_eval.json"
