@@ -11,7 +11,7 @@ tarmac=${TARMAC:-./build/tarmac}
 specs=("$@")
 if [ ${#specs[@]} -eq 0 ]; then
   specs=(experiments/shapes_table2.yaml experiments/pp_table5.yaml experiments/house_table4.yaml
-         experiments/tj_hard.yaml experiments/tj_fig3.yaml)
+         experiments/house_curriculum.yaml experiments/tj_hard.yaml experiments/tj_fig3.yaml)
 fi
 for spec in "${specs[@]}"; do
   echo "[tables] $(date -u +%FT%TZ) sweep $spec"
@@ -36,6 +36,10 @@ for spec in "${specs[@]}"; do
       report results/runs/house/*/seed_* --out results/house_arrived --metric arrived_frac \
         --curve-metric env_arrived_frac
       python3 scripts/house_table.py results/runs/house > results/house/table4.md ;;
+    *house_curriculum.yaml)
+      report results/runs/house_curriculum/*/seed_* --out results/house_curriculum \
+        --paper-file experiments/paper_house.yaml
+      python3 scripts/house_table.py results/runs/house_curriculum > results/house_curriculum/table4.md ;;
     *tj_hard.yaml)
       report results/runs/tj_hard/*/seed_* --out results/tj_hard --paper-file experiments/paper_tj_hard.yaml ;;
     *tj_fig3.yaml)

@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tarmac/envs/house_layout.h"
@@ -475,6 +479,72 @@ TEST_F(HouseEnvTest, OtherAgentsVisibleOnlyWhenAsked) {
   }
 }
 
+// --- the spawn curriculum --------------------------------------------------
+
+std::unique_ptr<HouseEnv> SmallHouses(
+    const std::vector<std::pair<std::string, std::string>>& kv) {
+  Params p = house_params();
+  p.set("width", "8");
+  p.set("height", "8");
+  for (const auto& [k, v] : kv) p.set(k, v);
+  return std::make_unique<HouseEnv>(p, 1);
+}
+
+TEST(HouseCurriculumTest, StartsNearTheTargetAndWidensLinearly) {
+  auto env = SmallHouses(
+      {{"spawn_dist_min", "1.5"}, {"curr_start", "10"}, {"curr_end", "110"}});
+  double widest_at_half = 0;
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    env->set_epoch(3);
+    env->reset(0, seed);
+    EXPECT_DOUBLE_EQ(env->spawn_limit(0), 1.5);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_LE(env->distance(0, i), 1.5 + 1e-6);
+      EXPECT_FALSE(env->arrived(0, i));
+    }
+    env->set_epoch(60);  // halfway
+    env->reset(0, seed);
+    const std::vector<int>& cells = env->house(0).spawn_by_dist;
+    ASSERT_FALSE(cells.empty());
+    const double far = env->house(0).field[cells.back()];
+    ASSERT_GT(far, 3.0) << "seed " << seed;
+    EXPECT_NEAR(env->spawn_limit(0), 1.5 + 0.5 * (far - 1.5), 1e-9);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_LE(env->distance(0, i), env->spawn_limit(0) + 1e-6);
+      widest_at_half = std::max(widest_at_half, env->distance(0, i));
+    }
+  }
+  // The limit has really widened, not just been reported.
+  EXPECT_GT(widest_at_half, 1.5);
+}
+
+TEST(HouseCurriculumTest, LastStageDrawsExactlyAsWithoutACurriculum) {
+  auto plain = SmallHouses({});
+  auto curr = SmallHouses(
+      {{"spawn_dist_min", "1"}, {"curr_start", "0"}, {"curr_end", "50"}});
+  EXPECT_GE(plain->spawn_limit(0), kUnreachable);
+  curr->set_epoch(0);
+  curr->reset(0, 1);
+  EXPECT_LT(curr->spawn_limit(0), kUnreachable);
+  for (int epoch : {50, std::numeric_limits<int>::max()}) {
+    curr->set_epoch(epoch);
+    for (uint64_t seed = 0; seed < 5; ++seed) {
+      plain->reset(0, seed);
+      curr->reset(0, seed);
+      EXPECT_GE(curr->spawn_limit(0), kUnreachable);
+      for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(plain->pose(0, i).x, curr->pose(0, i).x);
+        EXPECT_EQ(plain->pose(0, i).y, curr->pose(0, i).y);
+        EXPECT_EQ(plain->heading_index(0, i), curr->heading_index(0, i));
+      }
+      const float* a = plain->dense_obs();
+      const float* b = curr->dense_obs();
+      const size_t n = 4 * static_cast<size_t>(plain->spec().dense_dim);
+      EXPECT_EQ(std::vector<float>(a, a + n), std::vector<float>(b, b + n));
+    }
+  }
+}
+
 TEST(HouseParamsTest, BadValuesAreInputErrorsNamingTheKey) {
   auto expect_error = [](const std::string& key, const std::string& value,
                          const std::string& mention) {
@@ -494,7 +564,20 @@ TEST(HouseParamsTest, BadValuesAreInputErrorsNamingTheKey) {
   expect_error("hfov", "200", "hfov");
   expect_error("num_agents", "0", "num_agents");
   expect_error("arrive_dist", "-1", "arrive_dist");
+  // A curriculum needs a length.
+  try {
+    Params p = house_params();
+    p.set("spawn_dist_min", "2");
+    p.set("curr_start", "5");
+    make_env("house", p, 1);
+    ADD_FAILURE() << "a spawn curriculum without curr_end was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("curr_end"), std::string::npos)
+        << e.what();
+  }
   expect_error("depth", "maybe", "depth");
+  expect_error("spawn_dist_min", "0", "spawn_dist_min");
+  expect_error("spawn_dist_min", "-0.5", "-1 (no curriculum)");
 }
 
 TEST(HouseParamsTest, RegisteredAndSpawnsOutsideTheTarget) {

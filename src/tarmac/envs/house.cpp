@@ -157,6 +157,29 @@ Params house_params() {
        0,
        10,
        {}},
+      {"spawn_dist_min",
+       T::kDouble,
+       "-1",
+       "spawn curriculum: -1 none; otherwise agents start at most this many "
+       "metres (shortest path) from the target at epochs <= curr_start, the "
+       "limit rising linearly to the whole house at curr_end",
+       -1,
+       1000,
+       {}},
+      {"curr_start",
+       T::kInt,
+       "0",
+       "epoch (update) at which the spawn curriculum starts to widen",
+       0,
+       100000000,
+       {}},
+      {"curr_end",
+       T::kInt,
+       "0",
+       "epoch (update) from which agents spawn anywhere in the house",
+       0,
+       100000000,
+       {}},
       {"fixed_house",
        T::kInt,
        "0",
@@ -202,6 +225,22 @@ HouseEnv::HouseEnv(const Params& params, int num_envs)
   gen_.agent_radius = radius_;
   gen_.nav_cell = kNavCell;
   gen_.arrive_dist = arrive_dist_;
+  spawn_dist_min_ = params.get_double("spawn_dist_min");
+  curr_start_ = params.get_int("curr_start");
+  curr_end_ = params.get_int("curr_end");
+  if (spawn_dist_min_ != -1) {
+    if (!(spawn_dist_min_ > 0))
+      bad("spawn_dist_min", "must be -1 (no curriculum) or > 0 metres, got " +
+                                std::to_string(spawn_dist_min_));
+    // A curriculum with no length is almost certainly a forgotten curr_end,
+    // not "no curriculum".
+    if (curr_end_ <= curr_start_)
+      bad("curr_end",
+          "a spawn curriculum (spawn_dist_min > 0) needs curr_end (" +
+              std::to_string(curr_end_) + ") > curr_start (" +
+              std::to_string(curr_start_) + ")");
+    spawn_frac_ = 0;
+  }
   const int fixed_seed = params.get_int("fixed_house");
   if (fixed_seed < 0) bad("fixed_house", "must be >= 0");
 
@@ -249,6 +288,14 @@ std::shared_ptr<const HouseData> HouseEnv::build_house(
     if (data->grid.free[k] && !target[k] && data->field[k] < kUnreachable)
       data->spawn_cells.push_back(static_cast<int>(k));
   }
+  if (spawn_dist_min_ > 0) {
+    data->spawn_by_dist = data->spawn_cells;
+    // Ties broken by cell index keep the order independent of the sort.
+    std::sort(data->spawn_by_dist.begin(), data->spawn_by_dist.end(),
+              [&f = data->field](int a, int b) {
+                return f[a] < f[b] || (f[a] == f[b] && a < b);
+              });
+  }
   return data;
 }
 
@@ -261,10 +308,7 @@ void HouseEnv::reset(int e, uint64_t seed) {
     const size_t s = slot(e, i);
     // A house without spawn cells would be all target; generation always
     // leaves the rest of the house free.
-    const int k = h.spawn_cells.empty()
-                      ? 0
-                      : h.spawn_cells[rng.below(
-                            static_cast<uint32_t>(h.spawn_cells.size()))];
+    const int k = spawn_cell(h, rng);
     x_[s] = h.grid.center_x(k % h.grid.cols);
     y_[s] = h.grid.center_y(k / h.grid.cols);
     heading_[s] = static_cast<int32_t>(rng.below(kHeadings));
@@ -279,6 +323,41 @@ void HouseEnv::reset(int e, uint64_t seed) {
   done_[e] = 0;
   steps_[e] = 0;
   write_observations(e);
+}
+
+double HouseEnv::spawn_limit_of(const HouseData& h) const {
+  if (spawn_frac_ >= 1 || h.spawn_by_dist.empty()) return kUnreachable;
+  const double far = h.field[h.spawn_by_dist.back()];
+  return std::min(far, spawn_dist_min_ +
+                           spawn_frac_ * std::max(0.0, far - spawn_dist_min_));
+}
+
+int HouseEnv::spawn_cell(const HouseData& h, Rng& rng) const {
+  if (h.spawn_cells.empty()) return 0;
+  const double limit = spawn_limit_of(h);
+  // The last stage draws exactly as without a curriculum, so evaluations of
+  // curriculum runs see the same episodes as every other run.
+  if (limit >= kUnreachable)
+    return h
+        .spawn_cells[rng.below(static_cast<uint32_t>(h.spawn_cells.size()))];
+  const auto end =
+      std::upper_bound(h.spawn_by_dist.begin(), h.spawn_by_dist.end(), limit,
+                       [&h](double d, int k) { return d < h.field[k]; });
+  // At least the nearest cell, for a limit inside the target's first ring.
+  const auto n = std::max<ptrdiff_t>(1, end - h.spawn_by_dist.begin());
+  return h.spawn_by_dist[rng.below(static_cast<uint32_t>(n))];
+}
+
+void HouseEnv::set_epoch(int epoch) {
+  if (spawn_dist_min_ <= 0) return;
+  if (epoch <= curr_start_) {
+    spawn_frac_ = 0;
+  } else if (epoch >= curr_end_) {
+    spawn_frac_ = 1;
+  } else {
+    spawn_frac_ = static_cast<double>(epoch - curr_start_) /
+                  static_cast<double>(curr_end_ - curr_start_);
+  }
 }
 
 double HouseEnv::goal_distance(int e, double x, double y) const {

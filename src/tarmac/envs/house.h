@@ -59,7 +59,8 @@ namespace tarmac {
 
 // Parameter table: num_agents, max_steps, goal, width, height, hfov, depth,
 // show_agents, reward_scale, arrival_bonus, arrive_dist, agent_radius,
-// extra_doors, max_objects, fixed_house.
+// extra_doors, max_objects, spawn_dist_min, curr_start, curr_end,
+// fixed_house.
 Params house_params();
 
 // Registry entry "house".
@@ -71,6 +72,8 @@ struct HouseData {
   OccupancyGrid grid;
   std::vector<float> field;      // geodesic distance per grid cell
   std::vector<int> spawn_cells;  // free, reachable, outside the target
+  // With a spawn curriculum: spawn_cells by increasing distance.
+  std::vector<int> spawn_by_dist;
 };
 
 // E independent house navigation episodes stepped in lockstep.
@@ -91,6 +94,11 @@ class HouseEnv : public BatchedEnv {
   const EnvSpec& spec() const override { return spec_; }
   void reset(int e, uint64_t seed) override;
   void step(const int32_t* actions) override;
+  // Spawn curriculum (spawn_dist_min > 0): at epochs <= curr_start agents
+  // start at most spawn_dist_min metres (shortest path) from the target; the
+  // limit rises linearly to the house's farthest spawn cell at curr_end, and
+  // from then on agents start anywhere, drawn exactly as without a curriculum.
+  void set_epoch(int epoch) override;
 
   std::vector<std::string> episode_metric_names() const override;
   void episode_metrics(int e, float* out) const override;
@@ -108,6 +116,9 @@ class HouseEnv : public BatchedEnv {
   bool arrived(int e, int i) const { return arrived_[slot(e, i)] != 0; }
   // Geodesic distance (metres) of agent i to the target region.
   double distance(int e, int i) const { return dist_[slot(e, i)]; }
+  // Largest start distance (metres) allowed in env e's house at the current
+  // curriculum stage; kUnreachable when agents may start anywhere.
+  double spawn_limit(int e) const { return spawn_limit_of(*houses_[e]); }
   // Renders the view of agent i in env e into out (renderer().frame_size()).
   void render_agent(int e, int i, float* out) const;
 
@@ -128,6 +139,9 @@ class HouseEnv : public BatchedEnv {
   bool path_free(const HouseLayout& layout, double x0, double y0, double x1,
                  double y1) const;
   double goal_distance(int e, double x, double y) const;
+  double spawn_limit_of(const HouseData& h) const;
+  // Draws a start cell of `h` within the current spawn limit.
+  int spawn_cell(const HouseData& h, Rng& rng) const;
   void write_observations(int e);
 
   EnvSpec spec_;
@@ -139,6 +153,9 @@ class HouseEnv : public BatchedEnv {
   float reward_scale_ = 1.f;
   float arrival_bonus_ = 5.f;
   bool show_agents_ = false;
+  double spawn_dist_min_ = -1;  // -1: no spawn curriculum
+  int curr_start_ = 0, curr_end_ = 0;
+  double spawn_frac_ = 1;  // curriculum stage: 0 start .. 1 whole house
   std::shared_ptr<const HouseData> fixed_;  // with fixed_house != 0
 
   // Per-agent state [E][N].
