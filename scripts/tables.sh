@@ -28,7 +28,8 @@ for spec in "${specs[@]}"; do
       for s in easy medium hard; do
         report results/runs/pp/${s}_*/seed_* --out results/pp_$s --metric steps_taken \
           --curve-metric env_steps_taken --paper-file experiments/paper_pp.yaml
-      done ;;
+      done
+      python3 scripts/pp_table.py results/runs/pp > results/pp_table5.md ;;
     *house_table4.yaml)
       report results/runs/house/*/seed_* --out results/house --paper-file experiments/paper_house.yaml
       report results/runs/house/*/seed_* --out results/house_steps --metric steps_taken \
