@@ -181,27 +181,47 @@ TEST(Report, CurveIsTheMeanOverSeedsWithAStandardErrorBand) {
   EXPECT_EQ(single.mean, (std::vector<double>{0.1, 0.5, 0.9}));
 }
 
-TEST(Report, CurvesOfSeedsLoggedAtDifferentStepsAreInterpolated) {
+// The learning curve of one group of two finished seeds logged at
+// (steps_a, success_a) and (steps_b, success_b).
+Curve CurveOfTwoSeeds(const std::vector<double>& steps_a,
+                      const std::vector<double>& success_a,
+                      const std::vector<double>& steps_b,
+                      const std::vector<double>& success_b) {
   ScratchDir scratch;
   FakeRun a, b;
-  a.steps = {100, 200, 300};
-  a.success = {0.0, 0.2, 0.4};
+  a.steps = steps_a;
+  a.success = success_a;
   a.final_success = 0.5;
-  b.steps = {150, 300};
-  b.success = {0.1, 0.4};
+  b.steps = steps_b;
+  b.success = success_b;
   b.final_success = 0.6;
   write_run(scratch.Sub("r/seed_1"), a);
   write_run(scratch.Sub("r/seed_2"), b);
-  const Report report = build_report(
-      load_all({scratch.Sub("r/seed_1"), scratch.Sub("r/seed_2")}), {});
-  const Curve& c = report.groups.at(0).curve;
+  return build_report(
+             load_all({scratch.Sub("r/seed_1"), scratch.Sub("r/seed_2")}), {})
+      .groups.at(0)
+      .curve;
+}
+
+TEST(Report, CurvesOfSeedsLoggedAtDifferentStepsAreInterpolated) {
+  const Curve c = CurveOfTwoSeeds({100, 200, 300, 400}, {0.0, 0.2, 0.4, 0.9},
+                                  {150, 300}, {0.1, 0.4});
   EXPECT_EQ(c.band, "min-max");
-  EXPECT_EQ(c.x, (std::vector<double>{100, 150, 200, 300}));
-  EXPECT_NEAR(c.mean[0], 0.0, 1e-9);  // only a has reached step 100
-  EXPECT_NEAR(c.mean[1], 0.1, 1e-9);  // a interpolated: 0.1; b: 0.1
-  EXPECT_NEAR(c.mean[2], 0.2, 1e-9);  // a: 0.2; b: 0.1 + 50/150 * 0.3
-  EXPECT_NEAR(c.low[3], 0.4, 1e-9);
-  EXPECT_NEAR(c.high[3], 0.4, 1e-9);
+  // Steps 100 and 400 are left out: only the first seed covers them, and a
+  // mean over one seed there would make the line jump.
+  EXPECT_EQ(c.x, (std::vector<double>{150, 200, 300}));
+  EXPECT_NEAR(c.mean[0], 0.1, 1e-9);  // a interpolated: 0.1; b: 0.1
+  EXPECT_NEAR(c.mean[1], 0.2, 1e-9);  // a: 0.2; b: 0.1 + 50/150 * 0.3
+  EXPECT_NEAR(c.low[2], 0.4, 1e-9);
+  EXPECT_NEAR(c.high[2], 0.4, 1e-9);
+}
+
+TEST(Report, CurvesOfSeedsWithNoCommonStepsShowEachWhereItHasData) {
+  const Curve c =
+      CurveOfTwoSeeds({100, 200}, {0.0, 0.2}, {300, 400}, {0.4, 0.6});
+  EXPECT_EQ(c.x, (std::vector<double>{100, 200, 300, 400}));
+  EXPECT_NEAR(c.mean[1], 0.2, 1e-9);
+  EXPECT_NEAR(c.mean[2], 0.4, 1e-9);
 }
 
 TEST(Report, UnfinishedRunIsWarnedAboutAndLeftOut) {

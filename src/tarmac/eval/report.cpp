@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "tarmac/util/params.h"
@@ -88,11 +89,27 @@ Curve build_curve(const std::vector<const RunData*>& runs,
     grid_points.insert(x.begin(), x.end());
   }
   // Seeds of one config normally log at the same steps; otherwise every run
-  // is interpolated onto the union of their steps.
-  const std::vector<double> grid =
-      same_steps && !xs.empty()
-          ? *xs.front()
-          : std::vector<double>(grid_points.begin(), grid_points.end());
+  // is interpolated onto the union of their steps, within the range that
+  // every finished run covers: past it the mean would be over fewer seeds and
+  // jump. Unfinished runs (shown on request) drop out where they stop.
+  std::vector<double> grid;
+  if (same_steps && !xs.empty()) {
+    grid = *xs.front();
+  } else {
+    double lo = -std::numeric_limits<double>::infinity();
+    double hi = std::numeric_limits<double>::infinity();
+    for (size_t r = 0; r < xs.size(); ++r) {
+      const std::vector<double>& x = *xs[r];
+      if (x.empty()) continue;
+      lo = std::max(lo, x.front());
+      if (runs[r]->finished()) hi = std::min(hi, x.back());
+    }
+    for (double g : grid_points) {
+      if (g >= lo && g <= hi) grid.push_back(g);
+    }
+    // Runs that share no stretch of steps: show each where it has data.
+    if (grid.empty()) grid.assign(grid_points.begin(), grid_points.end());
+  }
   for (double g : grid) {
     std::vector<double> values;
     for (size_t r = 0; r < xs.size(); ++r) {

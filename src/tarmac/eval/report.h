@@ -39,9 +39,11 @@ struct RunResult {
   double wall_time_s = 0;  // RunData::training_time_s() (NaN if missing)
 };
 
-// A group's learning curve on a common env_steps grid. At each step the mean
-// is over the runs that reached it; the band is mean +- standard error when
-// the group has at least 3 curves, the min..max range otherwise.
+// A group's learning curve on a common env_steps grid: the steps every
+// finished run covers (all the logged steps when the runs share none), so the
+// mean does not jump where a seed ends; an unfinished run shown on request
+// drops out where it stops. The band is mean +- standard error when the group
+// has at least 3 curves, the min..max range otherwise.
 struct Curve {
   std::vector<double> x;
   std::vector<double> mean;
