@@ -309,7 +309,13 @@ TEST(Report, MarkdownShowsPercentAndThePaperColumn) {
       Contains(md, "s1: 90.0, s2: 95.0, s3: 100.0 | 300 | 20 s | 99.9 |"));
   EXPECT_TRUE(Contains(md, "| none | 1 | 80.0 | 80.0 | s1: 80.0 |"));
   EXPECT_TRUE(Contains(md, "paper (%)"));
-  EXPECT_TRUE(Contains(md, "paper number for 'not_a_group' matches no group"));
+  // An entry of another setting is expected in a shared paper file.
+  EXPECT_FALSE(Contains(md, "not_a_group"));
+  WriteFile(paper_path, "not_a_group: 50\nother: 1\n");
+  options.paper = read_paper_file(paper_path);
+  EXPECT_TRUE(Contains(
+      report_markdown(build_report(load_all(write_sweep(scratch)), options)),
+      "no paper number matches a group (paper file: not_a_group, other)"));
   WriteFile(paper_path, "tarmac: high\n");
   EXPECT_TRUE(ThrowsInputError([&] { read_paper_file(paper_path); },
                                paper_path + ": the value of 'tarmac'"));

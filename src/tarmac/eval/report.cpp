@@ -223,11 +223,18 @@ Report build_report(const std::vector<RunData>& runs,
     if (paper != options.paper.end()) group.paper = paper->second;
     report.groups.push_back(std::move(group));
   }
+  // One paper file may cover several settings (experiments/paper_pp.yaml), so
+  // entries of the other settings are expected; only a file of which nothing
+  // matches is likely the wrong one.
+  std::vector<std::string> unmatched;
   for (const auto& kv : options.paper) {
-    if (members.find(kv.first) == members.end()) {
-      report.warnings.push_back("paper number for '" + kv.first +
-                                "' matches no group");
-    }
+    if (members.find(kv.first) == members.end()) unmatched.push_back(kv.first);
+  }
+  if (!options.paper.empty() && unmatched.size() == options.paper.size()) {
+    std::string names;
+    for (const auto& name : unmatched) names += (names.empty() ? "" : ", ") + name;
+    report.warnings.push_back("no paper number matches a group (paper file: " +
+                              names + ")");
   }
   return report;
 }

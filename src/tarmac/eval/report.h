@@ -26,7 +26,9 @@ struct ReportOptions {
   std::string curve_metric = "success_rate";
   // Whether unfinished runs (no final_eval.json) contribute to the curves.
   bool include_unfinished = false;
-  // Published numbers by group name, in % for success metrics.
+  // Published numbers by group name, in % for success metrics. Entries that
+  // match no group are ignored (one file may cover several settings); a warning
+  // is raised only when none matches.
   std::map<std::string, double> paper;
 };
 
