@@ -1,4 +1,5 @@
-// Generalised advantage estimation on hand-computed sequences.
+// Generalised advantage estimation and team returns on hand-computed
+// sequences.
 #include "tarmac/train/advantage.h"
 
 #include <gtest/gtest.h>
@@ -59,6 +60,55 @@ TEST(Gae, RejectedWithIc3NetTraining) {
       },
       "train.gae_lambda"));
   Trainer::check_split(Config::load(path), 1);  // the default is accepted
+}
+
+TEST(TeamReturns, SumTheTeamsRewardsWhoeverLeaves) {
+  // The Case above as one environment of two slots: team rewards 1 + 3 = 4,
+  // 0, 2. G2 = 2, G1 = 0 + 0.9 * 2 = 1.8, G0 = 4 + 0.9 * 1.8 = 5.62. Slot 1
+  // leaves after step 0 but its return still counts what the team earns
+  // later; absent slots get 0.
+  const Case c;
+  const std::vector<float> g = team_returns(c.reward, c.alive, 3, 1, 2, 0.9f);
+  EXPECT_NEAR(g[0], 5.62f, 1e-5);
+  EXPECT_NEAR(g[1], 5.62f, 1e-5);
+  EXPECT_NEAR(g[2], 1.8f, 1e-6);
+  EXPECT_EQ(g[3], 0.f);
+  EXPECT_NEAR(g[4], 2.f, 1e-6);
+  EXPECT_EQ(g[5], 0.f);
+}
+
+TEST(TeamReturns, EnvironmentsStaySeparateAndAbsentRewardsDoNotCount) {
+  // Two environments of one slot over 2 steps; in environment 1 the slot is
+  // absent at step 1, so the reward recorded there is ignored.
+  const std::vector<float> reward = {1, 10, 2, 5};
+  const std::vector<float> alive = {1, 1, 1, 0};
+  const std::vector<float> g = team_returns(reward, alive, 2, 2, 1, 0.5f);
+  EXPECT_NEAR(g[0], 1 + 0.5f * 2, 1e-6);
+  EXPECT_NEAR(g[1], 10.f, 1e-6);
+  EXPECT_NEAR(g[2], 2.f, 1e-6);
+  EXPECT_EQ(g[3], 0.f);
+}
+
+TEST(TeamReturns, RejectedWithIc3NetTrainingOrGae) {
+  const std::string dir = std::string(testing_util::kSourceDir) + "/configs/";
+  EXPECT_TRUE(testing_util::ThrowsInputError(
+      [&] {
+        Trainer::check_split(Config::load(dir + "pp/easy_ic3net_tarmac.yaml",
+                                          {"train.team_reward=true"}),
+                             1);
+      },
+      "train.team_reward: only train.algo a2c"));
+  EXPECT_TRUE(testing_util::ThrowsInputError(
+      [&] {
+        Trainer::check_split(
+            Config::load(dir + "tj/hard_tarmac2.yaml",
+                         {"train.team_reward=true", "train.gae_lambda=0.95"}),
+            1);
+      },
+      "train.team_reward needs train.gae_lambda 1"));
+  Trainer::check_split(
+      Config::load(dir + "tj/hard_tarmac2.yaml", {"train.team_reward=true"}),
+      1);
 }
 
 }  // namespace

@@ -24,4 +24,25 @@ std::vector<float> gae_advantages(const std::vector<float>& reward,
   return adv;
 }
 
+std::vector<float> team_returns(const std::vector<float>& reward,
+                                const std::vector<float>& alive, int t_count,
+                                int num_envs, int agents, float gamma) {
+  const size_t width = static_cast<size_t>(num_envs) * agents;
+  std::vector<float> out(t_count * width, 0.f);
+  // A finished episode records no rewards, so the running sum needs no cut.
+  std::vector<float> g(num_envs, 0.f);
+  for (int t = t_count - 1; t >= 0; --t) {
+    for (int e = 0; e < num_envs; ++e) {
+      const size_t base = t * width + static_cast<size_t>(e) * agents;
+      float team = 0.f;
+      for (int i = 0; i < agents; ++i) team += alive[base + i] * reward[base + i];
+      g[e] = team + gamma * g[e];
+      for (int i = 0; i < agents; ++i) {
+        if (alive[base + i] != 0.f) out[base + i] = g[e];
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace tarmac

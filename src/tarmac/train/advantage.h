@@ -20,6 +20,17 @@ std::vector<float> gae_advantages(const std::vector<float>& reward,
                                   int t_count, size_t agents, float gamma,
                                   float lambda);
 
+// The team's discounted return (train.team_reward), the paper's global reward
+// (section 3: "the agent team receives a global reward"; CommNet's Traffic
+// Junction reward is the sum over cars): with R_t = sum over the agents that
+// acted at t of their rewards, G_t = R_t + gamma * G_{t+1} per environment,
+// running to the end of the episode whoever leaves or joins on the way. Every
+// agent alive at t gets G_t; other slots get 0. Layout [T][E][N], as the
+// rollout's.
+std::vector<float> team_returns(const std::vector<float>& reward,
+                                const std::vector<float>& alive, int t_count,
+                                int num_envs, int agents, float gamma);
+
 }  // namespace tarmac
 
 #endif  // TARMAC_TRAIN_ADVANTAGE_H_

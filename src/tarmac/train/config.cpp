@@ -69,6 +69,10 @@ std::vector<ParamDef> main_defs() {
        "ic3net: weight of the mean over agents in each agent's return (0: "
        "individual returns, IC3Net; 1: shared, IC3Net's CommNet)",
        0, 1},
+      {"train.team_reward", T::kBool, "false",
+       "a2c: train every agent on the team's return, the discounted sum of "
+       "all agents' rewards (the paper's global reward); false: each agent's "
+       "own return"},
       {"train.num_envs", T::kInt, "16",
        "batch size B: parallel environments per update", 1, 65536},
       {"train.updates", T::kInt, "2000",

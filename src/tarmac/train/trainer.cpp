@@ -128,6 +128,18 @@ void Trainer::check_split(const Config& config, int world_size) {
         "train.gae_lambda: only train.algo a2c uses it (ic3net's REINFORCE "
         "baseline subtracts from the return); leave it at 1");
   }
+  if (config.get_bool("train.team_reward")) {
+    if (config.get_string("train.algo") == "ic3net") {
+      throw InputError(
+          "train.team_reward: only train.algo a2c uses it (ic3net shares "
+          "returns through train.mean_ratio)");
+    }
+    if (config.get_double("train.gae_lambda") < 1.0) {
+      throw InputError(
+          "train.team_reward needs train.gae_lambda 1 (the team's return has "
+          "no per-agent value to bootstrap from)");
+    }
+  }
   if (shard_count % world_size != 0) {
     throw InputError("train.shards (" + std::to_string(shard_count) +
                      ") must be a multiple of the world size (" +
@@ -263,6 +275,8 @@ void Trainer::shard_forward(int index, int64_t update, torch::Tensor& sums) {
   if (ic3net) {
     ic3net_mix_returns(returns, r.alive, t_count, e_count, n,
                        config_.get_double("train.mean_ratio"));
+  } else if (config_.get_bool("train.team_reward")) {
+    returns = team_returns(r.reward, r.alive, t_count, e_count, n, gamma);
   }
   auto as_tensor = [&](std::vector<float>& v) {
     return torch::from_blob(v.data(), {t_count, e_count, n}, torch::kFloat32)
