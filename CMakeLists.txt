@@ -29,7 +29,8 @@ file(GLOB TARMAC_NN_SOURCES CONFIGURE_DEPENDS
 
 add_library(tarmac STATIC ${TARMAC_ENV_SOURCES} ${TARMAC_NN_SOURCES})
 target_include_directories(tarmac PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(tarmac PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_compile_options(tarmac PRIVATE -Wall -Wextra -Wno-unused-parameter
+                       -Wno-missing-field-initializers)
 target_link_libraries(tarmac PUBLIC torch yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
                       PNG::PNG GIF::GIF Threads::Threads ${CMAKE_DL_LIBS})
 
