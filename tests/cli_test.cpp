@@ -122,6 +122,19 @@ TEST(Cli, EvalPrintsTable) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Contains(r.out, "success_rate"));
   EXPECT_TRUE(Contains(r.out, "episodes             5"));
+
+  // The tiny policy communicates, so silencing it changes the evaluation.
+  const CommandResult base = RunCli(eval_args(dir, 20, 3) + " --json", scratch);
+  const CommandResult zero =
+      RunCli(eval_args(dir, 20, 3) + " --json --ablate-messages zero", scratch);
+  ASSERT_EQ(zero.exit_code, 0) << zero.err;
+  const nlohmann::json j = parse_single_object(zero.out);
+  EXPECT_EQ(j["message_ablation"], "zero");
+  EXPECT_NE(j["mean_reward"], parse_single_object(base.out)["mean_reward"]);
+  const CommandResult bad =
+      RunCli(eval_args(dir, 5, 3) + " --ablate-messages mute", scratch);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_TRUE(Contains(bad.err, "--ablate-messages")) << bad.err;
 }
 
 TEST(Cli, TrainUnknownKeyFailsBeforeTraining) {

@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli/commands.h"
@@ -18,6 +19,7 @@ void add_eval_command(CLI::App& app) {
   auto greedy = std::make_shared<bool>(false);
   auto num_envs = std::make_shared<int>(100);
   auto threads = std::make_shared<int>(2);
+  auto ablation = std::make_shared<std::string>("none");
   cmd->add_option("--checkpoint", *ckpt, "checkpoint file (carries its config)")
       ->required();
   cmd->add_option("--episodes", *episodes, "number of episodes")
@@ -32,17 +34,28 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--threads", *threads,
                   "batches evaluated at once (results do not depend on it)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--ablate-messages", *ablation,
+                  "none | zero (every received message is zeros) | shuffle "
+                  "(each environment reads the next environment's messages; "
+                  "depends on --num-envs): what communication contributes")
+      ->check(CLI::IsMember({"none", "zero", "shuffle"}));
   cmd->callback([=] {
     set_compute_threads(1);
     Config config;
     Policy policy = load_checkpoint_policy(*ckpt, &config);
+    policy->set_message_ablation(parse_message_ablation(*ablation));
     EvalResult r =
         evaluate(policy, config, *episodes, static_cast<uint64_t>(*seed),
                  *greedy, *num_envs, *threads);
     if (*json) {
-      std::printf("%s\n", eval_result_json(r).c_str());
+      nlohmann::ordered_json j =
+          nlohmann::ordered_json::parse(eval_result_json(r));
+      if (*ablation != "none") j["message_ablation"] = *ablation;
+      std::printf("%s\n", j.dump().c_str());
     } else {
       std::printf("episodes             %d\n", r.episodes);
+      if (*ablation != "none")
+        std::printf("message_ablation     %s\n", ablation->c_str());
       std::printf("success_rate         %.4f\n", r.success_rate);
       std::printf("mean_reward          %.4f\n", r.mean_reward);
       std::printf("mean_episode_length  %.2f\n", r.mean_episode_length);

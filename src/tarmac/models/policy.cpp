@@ -6,6 +6,14 @@
 
 namespace tarmac {
 
+MessageAblation parse_message_ablation(const std::string& name) {
+  if (name == "none") return MessageAblation::kNone;
+  if (name == "zero") return MessageAblation::kZero;
+  if (name == "shuffle") return MessageAblation::kShuffle;
+  throw std::invalid_argument("unknown message ablation '" + name +
+                              "' (expected none, zero or shuffle)");
+}
+
 PolicyImpl::PolicyImpl(const PolicyOptions& options) : options_(options) {
   const int hidden = options.comm.hidden;
   if (options.image.enabled()) {
@@ -92,7 +100,7 @@ PolicyStep PolicyImpl::step(const ObsBatch& obs, const torch::Tensor& alive,
     return out;
   }
   CommOutput comm = comm_->forward(out.next.h, alive);
-  out.next.message = comm.message;
+  out.next.message = ablate(comm.message);
   out.comm_weights = std::move(comm.weights);
   return out;
 }
@@ -104,8 +112,15 @@ void PolicyImpl::communicate(PolicyStep* out, const torch::Tensor& alive,
   }
   CommOutput comm = static_cast<GatedCommModule&>(*comm_).forward_gated(
       out->next.h, alive, open);
-  out->next.message = comm.message;
+  out->next.message = ablate(comm.message);
   out->comm_weights = std::move(comm.weights);
+}
+
+torch::Tensor PolicyImpl::ablate(const torch::Tensor& message) const {
+  if (ablation_ == MessageAblation::kNone || !message.defined()) return message;
+  if (ablation_ == MessageAblation::kZero || message.size(0) < 2)
+    return torch::zeros_like(message);
+  return torch::roll(message, -1, 0);  // row e gets row e + 1
 }
 
 torch::Tensor PolicyImpl::own_value(const torch::Tensor& h) {

@@ -7,6 +7,7 @@
 #include <torch/torch.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "tarmac/envs/env.h"
@@ -31,6 +32,20 @@ struct PolicyOptions {
   // (own_value()), used by train.algo=ic3net.
   bool own_value = false;
 };
+
+// Ablation of the messages an agent reads, to measure what communication
+// contributes to a trained policy (`tarmac eval --ablate-messages`).
+enum class MessageAblation {
+  kNone,     // messages as computed (training always uses this)
+  kZero,     // every aggregated message c^{t+1} is replaced by zeros
+  kShuffle,  // environment e reads the messages of environment e + 1 (mod E)
+             // of the batch, slot by slot: messages keep their statistics but
+             // carry another episode's information; zeros when E = 1
+};
+
+// Parses "none", "zero" or "shuffle"; throws std::invalid_argument naming the
+// accepted values otherwise.
+MessageAblation parse_message_ablation(const std::string& name);
 
 // Recurrent state carried between steps: hidden states and the message each
 // agent will read.
@@ -66,6 +81,12 @@ class PolicyImpl : public torch::nn::Module {
   PolicyStep step(const ObsBatch& obs, const torch::Tensor& alive,
                   const PolicyState& state);
 
+  // Applies `ablation` to every message the following steps produce
+  // (evaluation only; the default kNone leaves the policy unchanged).
+  void set_message_ablation(MessageAblation ablation) {
+    ablation_ = ablation;
+  }
+
   // True when the communication module is IC3Net-gated (models/gated_comm.h).
   bool gated() const { return !gate_head_.is_empty(); }
 
@@ -98,7 +119,11 @@ class PolicyImpl : public torch::nn::Module {
   // Either encoder; the other stays null.
   torch::Tensor encode(const ObsBatch& obs);
 
+  // The aggregated messages [E, N, C] after the configured ablation.
+  torch::Tensor ablate(const torch::Tensor& message) const;
+
   PolicyOptions options_;
+  MessageAblation ablation_ = MessageAblation::kNone;
   SparseEncoder encoder_{nullptr};
   ImageEncoder image_encoder_{nullptr};
   torch::nn::GRUCell gru_{nullptr};
