@@ -1,14 +1,19 @@
 #!/usr/bin/env python3
 """Where and why Traffic Junction cars collide, from a directory of replays.
 
-Usage: scripts/tj_collisions.py REPLAY_DIR   (from `tarmac replay` of a Traffic Junction model)
+Usage: scripts/tj_collisions.py [--vision V] REPLAY_DIR   (from `tarmac replay` of a Traffic Junction model)
 
-A collision event is a cell holding two or more alive cars after a step. For each event it looks
-at the cars' actions on the step that led there (0 gas, 1 brake, as in the replay's "actions")
-and at the probability the policy gave the chosen action, and prints: the number of events, how
-many had every car choosing gas, the share of events in which even the least confident car chose
-its action with probability >= 0.99, and the cells with the most events.
+A replay's step t holds the positions the cars acted on, their actions at t and the collisions
+those actions caused (docs/replay_format.md), so the cells shared after step t are read from the
+positions of step t + 1. A collision event is such a shared cell. It is a new incident when its
+cars did not already share a cell at t (a pair that collided keeps sharing cells while it drives
+on, and is counted again on each step), and a spawn when one of its cars entered the grid after
+step t. For each new incident it prints the cars' actions at t and the probability the policy gave
+them, and whether the cars were within each other's (2v+1)x(2v+1) view at t (vision v, 1 for
+every preset): what a car could have known without messages. It also prints the cells with the
+most new incidents and the number of episodes that failed.
 """
+import argparse
 import collections
 import glob
 import json
@@ -16,48 +21,71 @@ import os
 import sys
 
 
+def shared_cells(agents):
+    """Cells holding two or more alive cars, as {cell: [slots]}."""
+    on_cell = collections.defaultdict(list)
+    for i, agent in enumerate(agents):
+        if agent["alive"]:
+            on_cell[tuple(agent["pos"])].append(i)
+    return {c: ids for c, ids in on_cell.items() if len(ids) >= 2}
+
+
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    files = sorted(glob.glob(os.path.join(sys.argv[1], "episode_*.jsonl")))
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--vision", type=int, default=1)
+    p.add_argument("replays")
+    args = p.parse_args()
+    files = sorted(glob.glob(os.path.join(args.replays, "episode_*.jsonl")))
     if not files:
-        sys.exit(f"no episode_*.jsonl in {sys.argv[1]}")
-    cells = collections.Counter()
+        sys.exit(f"no episode_*.jsonl in {args.replays}")
+    kinds = collections.Counter()
     actions = collections.Counter()
-    confident = events = 0
+    cells = collections.Counter()
+    confident = in_view = incidents = failed = 0
     for path in files:
         with open(path) as f:
             rows = [json.loads(line) for line in f]
         if rows[0].get("env", {}).get("name") != "traffic_junction":
             sys.exit(f"{path}: not a Traffic Junction replay")
         steps = {r["t"]: r for r in rows if "t" in r}
-        for t, step in steps.items():
-            if step.get("collisions", 0) == 0 or t - 1 not in steps:
+        failed += any(s.get("collisions", 0) > 0 for s in steps.values())
+        for t, step in sorted(steps.items()):
+            if step.get("collisions", 0) == 0:
                 continue
-            on_cell = collections.defaultdict(list)
-            for i, agent in enumerate(step["agents"]):
-                if agent["alive"]:
-                    on_cell[tuple(agent["pos"])].append(i)
-            before = steps[t - 1]["agents"]
-            for cell, ids in on_cell.items():
-                if len(ids) < 2:
+            if t + 1 not in steps:
+                kinds["on the last step (positions after it not recorded)"] += 1
+                continue
+            now = step["agents"]
+            before = shared_cells(now)
+            for cell, ids in shared_cells(steps[t + 1]["agents"]).items():
+                if any(not now[i]["alive"] for i in ids):
+                    kinds["spawn onto an occupied cell"] += 1
                     continue
-                chosen = [(before[i]["action"], before[i]["probs"][before[i]["action"]])
-                          for i in ids if before[i].get("probs")]
-                if len(chosen) < 2:
-                    continue  # a car that entered on this step has no earlier action
-                events += 1
+                cells_now = {tuple(now[i]["pos"]) for i in ids}
+                if len(cells_now) == 1 and next(iter(cells_now)) in before:
+                    kinds["pair already sharing a cell, driving on"] += 1
+                    continue
+                kinds["new incident"] += 1
+                incidents += 1
                 cells[cell] += 1
+                chosen = [(now[i]["action"], now[i]["probs"][now[i]["action"]]) for i in ids]
                 actions[tuple(sorted(a for a, _ in chosen))] += 1
-                confident += min(p for _, p in chosen) >= 0.99
-    print(f"episodes {len(files)}  collision events {events}")
+                confident += min(q for _, q in chosen) >= 0.99
+                pos = [now[i]["pos"] for i in ids]
+                in_view += all(max(abs(a[0] - b[0]), abs(a[1] - b[1])) <= args.vision
+                               for a in pos for b in pos)
+    print(f"episodes {len(files)}, failed {failed}; collision events {sum(kinds.values())}")
+    for kind, n in kinds.most_common():
+        print(f"  {kind}: {n}")
     for acts, n in actions.most_common():
         names = "+".join("gas" if a == 0 else "brake" for a in acts)
-        print(f"  actions before ({names}): {n}")
-    if events:
-        print(f"  least confident car's chosen-action probability >= 0.99: "
-              f"{confident / events:.1%}")
-    print("  cells with most events (row, col): " +
+        print(f"  new incidents with actions ({names}): {n}")
+    if incidents:
+        print(f"  new incidents whose least confident car chose its action with probability "
+              f">= 0.99: {confident / incidents:.1%}")
+        print(f"  new incidents whose cars were all within each other's view at the step: "
+              f"{in_view / incidents:.1%}")
+    print("  cells with most new incidents (row, col): " +
           ", ".join(f"{c}: {n}" for c, n in cells.most_common(8)))
 
 
