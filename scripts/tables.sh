@@ -44,9 +44,16 @@ for spec in "${specs[@]}"; do
     *tj_hard.yaml)
       report results/runs/tj_hard/*/seed_* --out results/tj_hard --paper-file experiments/paper_tj_hard.yaml ;;
     *tj_fig3.yaml)
-      # Value size 32 is the default config: the hard sweep's seed-1 TarMAC runs.
-      report results/runs/tj_fig3/*/seed_* results/runs/tj_hard/tarmac1/seed_1 results/runs/tj_hard/tarmac2/seed_1 \
-        --out results/tj_fig3 --group-by model.value_dim,model.rounds \
+      # Value size 32 is the default config: the hard sweep's seed-1 TarMAC runs. The report
+      # lists groups in the order of their first run, hence the runs by rounds, then value size.
+      fig3=()
+      for r in 1 2; do
+        for v in 1 4 16 32 64; do
+          if [ $v = 32 ]; then fig3+=(results/runs/tj_hard/tarmac$r/seed_1)
+          else fig3+=(results/runs/tj_fig3/tarmac${r}_v$v/seed_1); fi
+        done
+      done
+      report "${fig3[@]}" --out results/tj_fig3 --group-by model.value_dim,model.rounds \
         --xy-plot model.value_dim,model.rounds ;;
   esac
 done
