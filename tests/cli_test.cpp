@@ -306,6 +306,41 @@ TEST(Cli, SweepOrderBySeedsRunsEveryConfigOfASeedFirst) {
   EXPECT_LT(b1, a2) << r.err;
 }
 
+// --seeds runs a subset of the spec's seeds into the whole sweep's directories.
+TEST(Cli, SweepSeedsFlagRunsOnlyThoseSeeds) {
+  testing_util::ScratchDir scratch;
+  const std::string out = scratch.Sub("sweep");
+  const std::string spec = scratch.Sub("spec.yaml");
+  testing_util::WriteFile(
+      spec, tiny_sweep_spec(out, "jobs: 1\nseeds: [1, 2, 3]\n", {"a"},
+                            "eval.episodes=2, train.updates=1"));
+  const testing_util::CommandResult r =
+      testing_util::RunCli("sweep --spec '" + spec + "' --seeds 3,2", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out + "/a/seed_1"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/a/seed_2/final_eval.json"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/a/seed_3/final_eval.json"));
+  const testing_util::CommandResult status = testing_util::RunCli(
+      "sweep --spec '" + spec + "' --seeds 1 --status", scratch);
+  ASSERT_EQ(status.exit_code, 0) << status.err;
+  EXPECT_NE(status.out.find("a/seed_1"), std::string::npos) << status.out;
+  EXPECT_EQ(status.out.find("a/seed_2"), std::string::npos) << status.out;
+  EXPECT_NE(status.out.find("(of 1)"), std::string::npos) << status.out;
+}
+
+TEST(Cli, SweepSeedsFlagRejectsASeedNotInTheSpec) {
+  testing_util::ScratchDir scratch;
+  const std::string spec = scratch.Sub("spec.yaml");
+  testing_util::WriteFile(
+      spec, tiny_sweep_spec(scratch.Sub("sweep"), "seeds: [1, 2]\n", {"a"},
+                            "eval.episodes=2"));
+  const testing_util::CommandResult r = testing_util::RunCli(
+      "sweep --spec '" + spec + "' --seeds 2,7 --status", scratch);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("seed 7 is not in the 'seeds'"), std::string::npos)
+      << r.err;
+}
+
 TEST(Cli, SweepRejectsBadOrder) {
   testing_util::ScratchDir scratch;
   const std::string spec = scratch.Sub("spec.yaml");

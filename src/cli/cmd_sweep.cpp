@@ -34,7 +34,8 @@ void on_sweep_signal(int) { g_interrupted.store(true); }
 struct SweepRun {
   std::string dir;
   std::vector<std::string> args;  // arguments after `tarmac`
-  size_t seed_index = 0;          // position of its seed in `seeds`
+  std::string seed;
+  size_t seed_index = 0;  // position of its seed in `seeds`
 };
 
 // `jobs_flag` > 0 replaces the spec's 'jobs' (which is then not checked).
@@ -85,6 +86,7 @@ std::vector<SweepRun> read_spec(const std::string& path, int jobs_flag,
     for (const auto& s : root["seeds"]) {
       SweepRun r;
       r.seed_index = seed_index++;
+      r.seed = s.as<std::string>();
       r.dir = out + "/" + name + "/seed_" + s.as<std::string>();
       r.args = {"train", "--config", run["config"].as<std::string>(), "--out",
                 r.dir,   "--quiet",  "seed=" + s.as<std::string>()};
@@ -163,6 +165,27 @@ void print_status(const std::vector<SweepRun>& runs) {
       runs.size());
 }
 
+// The runs of `runs` whose seed is in `only` (a subset of the spec's seeds, so
+// that their run directories are the full sweep's); InputError names a seed
+// the spec does not have.
+std::vector<SweepRun> only_seeds(const std::vector<SweepRun>& runs,
+                                 const std::vector<std::string>& only,
+                                 const std::string& spec) {
+  std::vector<SweepRun> kept;
+  for (const std::string& seed : only) {
+    if (std::none_of(runs.begin(), runs.end(),
+                     [&](const SweepRun& r) { return r.seed == seed; })) {
+      throw InputError("--seeds: seed " + seed + " is not in the 'seeds' of " +
+                       spec);
+    }
+  }
+  for (const SweepRun& r : runs) {
+    if (std::find(only.begin(), only.end(), r.seed) != only.end())
+      kept.push_back(r);
+  }
+  return kept;
+}
+
 }  // namespace
 
 void add_sweep_command(CLI::App& app) {
@@ -183,12 +206,18 @@ void add_sweep_command(CLI::App& app) {
                   "threads of each run (default: 1 when jobs > 1, else the "
                   "config's train.threads); results do not depend on it")
       ->check(CLI::PositiveNumber);
+  auto seeds = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--seeds", *seeds,
+                  "only these of the spec's seeds, comma-separated (e.g. 4,5); "
+                  "the run directories stay those of the whole sweep")
+      ->delimiter(',');
   auto status = std::make_shared<bool>(false);
   cmd->add_flag("--status", *status,
                 "print the state of every run and exit (starts nothing)");
   cmd->callback([=] {
     int jobs = 2;
     std::vector<SweepRun> runs = read_spec(*spec, *jobs_flag, &jobs);
+    if (!seeds->empty()) runs = only_seeds(runs, *seeds, *spec);
     if (*status) {
       print_status(runs);
       return;
