@@ -1,0 +1,50 @@
+seed: 1
+env:
+  name: traffic_junction
+  difficulty: hard
+  max_agents: 0
+  p_arrive: -1
+  vision: -1
+  max_steps: 0
+  p_arrive_min: 0.02
+  curr_start: 250
+  curr_end: 2000
+model:
+  comm: tarmac
+  hidden: 128
+  key_dim: 16
+  value_dim: 32
+  rounds: 2
+  critic_hidden: 128
+  gate: both
+  encoder: linear
+  image: ""
+  conv_layers: 16:3:1
+train:
+  algo: a2c
+  mean_ratio: 0
+  team_reward: false
+  num_envs: 16
+  updates: 4000
+  lr: 0.0007
+  lr_final: -1
+  rmsprop_alpha: 0.99
+  rmsprop_eps: 1e-05
+  gamma: 0.99
+  entropy_coef: 0.05
+  entropy_coef_final: 0.05
+  value_coef: 0.5
+  critic_detach: true
+  gae_lambda: 1
+  normalize_advantages: true
+  max_grad_norm: 0.5
+  bptt: 0
+  shards: 2
+  threads: 1
+  log_interval: 50
+  checkpoint_interval: 50
+eval:
+  episodes: 1000
+  seed: 1000003
+  num_envs: 100
+  greedy: false
