@@ -56,13 +56,13 @@ def main():
                 kinds["on the last step (positions after it not recorded)"] += 1
                 continue
             now = step["agents"]
-            before = shared_cells(now)
+            shared_now = shared_cells(now)
             for cell, ids in shared_cells(steps[t + 1]["agents"]).items():
                 if any(not now[i]["alive"] for i in ids):
                     kinds["spawn onto an occupied cell"] += 1
                     continue
                 cells_now = {tuple(now[i]["pos"]) for i in ids}
-                if len(cells_now) == 1 and next(iter(cells_now)) in before:
+                if len(cells_now) == 1 and next(iter(cells_now)) in shared_now:
                     kinds["pair already sharing a cell, driving on"] += 1
                     continue
                 kinds["new incident"] += 1

@@ -87,9 +87,10 @@ std::vector<SweepRun> read_spec(const std::string& path, int jobs_flag,
       SweepRun r;
       r.seed_index = seed_index++;
       r.seed = s.as<std::string>();
-      r.dir = out + "/" + name + "/seed_" + s.as<std::string>();
-      r.args = {"train", "--config", run["config"].as<std::string>(), "--out",
-                r.dir,   "--quiet",  "seed=" + s.as<std::string>()};
+      r.dir = out + "/" + name + "/seed_" + r.seed;
+      r.args = {"train",         "--config", run["config"].as<std::string>(),
+                "--out",         r.dir,      "--quiet",
+                "seed=" + r.seed};
       r.args.insert(r.args.end(), overrides.begin(), overrides.end());
       runs.push_back(r);
     }
