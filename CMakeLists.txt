@@ -50,6 +50,14 @@ add_dependencies(tarmac_tests tarmac_cli)
 include(GoogleTest)
 gtest_discover_tests(tarmac_tests DISCOVERY_TIMEOUT 120)
 
+# The analysis scripts are tested on hand-built replays (tests/scripts/).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+file(GLOB TARMAC_SCRIPT_TESTS CONFIGURE_DEPENDS tests/scripts/*_test.py)
+foreach(script_test ${TARMAC_SCRIPT_TESTS})
+  get_filename_component(script_test_name ${script_test} NAME_WE)
+  add_test(NAME scripts.${script_test_name} COMMAND ${Python3_EXECUTABLE} ${script_test})
+endforeach()
+
 file(GLOB TARMAC_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(TARMAC_BENCH_SOURCES)
   add_executable(tarmac_microbench ${TARMAC_BENCH_SOURCES})

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(build-essential cmake libtorch-dev libopenblas0-pthread libyaml-cpp-dev
           nlohmann-json3-dev libcli11-dev libfmt-dev libpng-dev libgtest-dev
-          libbenchmark-dev libgloo-dev libgif-dev)
+          libbenchmark-dev libgloo-dev libgif-dev python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -30,14 +30,9 @@ def shared_cells(agents):
     return {c: ids for c, ids in on_cell.items() if len(ids) >= 2}
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--vision", type=int, default=1)
-    p.add_argument("replays")
-    args = p.parse_args()
-    files = sorted(glob.glob(os.path.join(args.replays, "episode_*.jsonl")))
-    if not files:
-        sys.exit(f"no episode_*.jsonl in {args.replays}")
+def analyse(files, vision):
+    """Counts over the replay files: event kinds, incidents' actions and cells, and how many
+    incidents were confident and within view."""
     kinds = collections.Counter()
     actions = collections.Counter()
     cells = collections.Counter()
@@ -72,8 +67,24 @@ def main():
                 actions[tuple(sorted(a for a, _ in chosen))] += 1
                 confident += min(q for _, q in chosen) >= 0.99
                 pos = [now[i]["pos"] for i in ids]
-                in_view += all(max(abs(a[0] - b[0]), abs(a[1] - b[1])) <= args.vision
+                in_view += all(max(abs(a[0] - b[0]), abs(a[1] - b[1])) <= vision
                                for a in pos for b in pos)
+    return {"episodes": len(files), "failed": failed, "kinds": kinds, "actions": actions,
+            "cells": cells, "incidents": incidents, "confident": confident, "in_view": in_view}
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--vision", type=int, default=1)
+    p.add_argument("replays")
+    args = p.parse_args()
+    files = sorted(glob.glob(os.path.join(args.replays, "episode_*.jsonl")))
+    if not files:
+        sys.exit(f"no episode_*.jsonl in {args.replays}")
+    res = analyse(files, args.vision)
+    kinds, actions, cells = res["kinds"], res["actions"], res["cells"]
+    incidents, confident, in_view = res["incidents"], res["confident"], res["in_view"]
+    failed = res["failed"]
     print(f"episodes {len(files)}, failed {failed}; collision events {sum(kinds.values())}")
     for kind, n in kinds.most_common():
         print(f"  {kind}: {n}")
