@@ -9,25 +9,15 @@ Usage: scripts/pp_table.py [ROOT]   (default results/runs/pp)
 """
 import glob
 import json
-import math
 import os
 import sys
+
+from table_util import paper_numbers, summary
 
 SETTINGS = [("easy", "3 agents 5x5 v0 20 steps"), ("medium", "5 agents 10x10 v1 40 steps"),
             ("hard", "10 agents 20x20 v1 80 steps")]
 METHODS = [("commnet", "CommNet"), ("ic3net", "IC3Net"), ("ic3net_tarmac", "IC3Net + TarMAC"),
            ("ic3net_tarmac2", "IC3Net + TarMAC 2-round")]
-
-
-def paper_numbers(path="experiments/paper_pp.yaml"):
-    numbers = {}
-    with open(path) as f:
-        for line in f:
-            line = line.split("#")[0].strip()
-            if ":" in line:
-                key, value = line.split(":", 1)
-                numbers[key.strip()] = float(value)
-    return numbers
 
 
 def evaluations(root, group):
@@ -40,19 +30,9 @@ def evaluations(root, group):
     return evals
 
 
-def summary(values, fmt):
-    if not values:
-        return "-"
-    m = sum(values) / len(values)
-    if len(values) == 1:
-        return fmt % m + " (n=1)"
-    sd = math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1))
-    return (fmt + " ± " + fmt) % (m, sd / math.sqrt(len(values))) + " (n=%d)" % len(values)
-
-
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else "results/runs/pp"
-    paper = paper_numbers()
+    paper = paper_numbers("experiments/paper_pp.yaml")
     head = "| method | " + " | ".join("%s: ours | paper" % s[1] for s in SETTINGS) + " |"
     print("Steps taken (lower is better), mean ± SE over seeds:\n")
     print(head)

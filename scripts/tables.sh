@@ -23,7 +23,8 @@ report() { "$tarmac" report "$@" > /dev/null; }
 for spec in "${specs[@]}"; do
   case "$spec" in
     *shapes_table2.yaml)
-      report results/runs/shapes/*/seed_* --out results/shapes --paper-file experiments/paper_shapes.yaml ;;
+      report results/runs/shapes/*/seed_* --out results/shapes --paper-file experiments/paper_shapes.yaml
+      python3 scripts/shapes_table.py > results/shapes_table2.md ;;
     *pp_table5.yaml)
       for s in easy medium hard; do
         report results/runs/pp/${s}_*/seed_* --out results/pp_$s --metric steps_taken \
