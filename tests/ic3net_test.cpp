@@ -138,8 +138,7 @@ TEST(Ic3NetTarmacComm, RowsSumToOneOverOpenSendersInEveryRound) {
       for (int j = 0; j < 5; ++j) {
         // Closed gates block receiving: only open receivers have a row (each
         // open receiver has itself as a sender here).
-        EXPECT_NEAR(rows[e][j].item<float>(), senders[e][j].item<float>(),
-                    1e-5)
+        EXPECT_NEAR(rows[e][j].item<float>(), senders[e][j].item<float>(), 1e-5)
             << e << " " << j;
         for (int i = 0; i < 5; ++i) {
           if (senders[e][i].item<float>() == 0)

@@ -43,9 +43,9 @@ TEST(ImageEncoder, ParsesShapesAndLayers) {
                                  "model.image"))
         << bad;
   for (const char* bad : {"", "16:3", "16:3:0", "16:3:1,", "x:3:1"})
-    EXPECT_TRUE(ThrowsInputError(
-        [&] { parse_conv_layers(bad, "model.conv_layers"); },
-        "model.conv_layers"))
+    EXPECT_TRUE(
+        ThrowsInputError([&] { parse_conv_layers(bad, "model.conv_layers"); },
+                         "model.conv_layers"))
         << bad;
 }
 
@@ -59,7 +59,8 @@ TEST(ImageEncoder, ReadsTheImageRowMajorWithChannelsLast) {
   testing_util::set_linear(*enc, "convs.0",
                            torch::tensor({0.f, 1.f}).reshape({1, 2, 1, 1}),
                            torch::zeros({1}));
-  testing_util::set_linear(*enc, "head.dense", torch::eye(5), torch::zeros({5}));
+  testing_util::set_linear(*enc, "head.dense", torch::eye(5),
+                           torch::zeros({5}));
   {
     torch::NoGradGuard g;
     for (auto& p : enc->named_parameters()) {
@@ -68,14 +69,14 @@ TEST(ImageEncoder, ReadsTheImageRowMajorWithChannelsLast) {
     }
   }
   // dense[(r * 2 + c) * 2 + ch] = 10 * r + 2 * c + ch + 1, then 0.5.
-  torch::Tensor dense = torch::tensor(
-      {{1.f, 2.f, 3.f, 4.f, 11.f, 12.f, 13.f, 14.f, 0.5f}});
-  ObsBatch obs{dense, torch::zeros({1, 1}, torch::kInt64),
-               torch::ones({1, 1})};
+  torch::Tensor dense =
+      torch::tensor({{1.f, 2.f, 3.f, 4.f, 11.f, 12.f, 13.f, 14.f, 0.5f}});
+  ObsBatch obs{dense, torch::zeros({1, 1}, torch::kInt64), torch::ones({1, 1})};
   torch::Tensor out = enc->forward(obs);
   ASSERT_EQ(out.sizes(), (std::vector<int64_t>{1, 5}));
   const std::vector<float> expected = {2.f, 4.f, 12.f, 14.f, 0.5f};
-  for (int i = 0; i < 5; ++i) EXPECT_FLOAT_EQ(out[0][i].item<float>(), expected[i]);
+  for (int i = 0; i < 5; ++i)
+    EXPECT_FLOAT_EQ(out[0][i].item<float>(), expected[i]);
   // No rows in, no rows out.
   ObsBatch empty{torch::zeros({0, 9}), torch::zeros({0, 1}, torch::kInt64),
                  torch::zeros({0, 1})};
@@ -83,12 +84,19 @@ TEST(ImageEncoder, ReadsTheImageRowMajorWithChannelsLast) {
 }
 
 Config ShapesConv(const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> o = {
-      "model.encoder=conv", "model.image=5x5x3", "model.conv_layers=8:3:1",
-      "model.hidden=16",    "model.key_dim=4",   "model.value_dim=8",
-      "model.critic_hidden=16", "train.num_envs=4", "train.updates=4",
-      "train.log_interval=2", "train.checkpoint_interval=2",
-      "eval.episodes=10", "eval.num_envs=5"};
+  std::vector<std::string> o = {"model.encoder=conv",
+                                "model.image=5x5x3",
+                                "model.conv_layers=8:3:1",
+                                "model.hidden=16",
+                                "model.key_dim=4",
+                                "model.value_dim=8",
+                                "model.critic_hidden=16",
+                                "train.num_envs=4",
+                                "train.updates=4",
+                                "train.log_interval=2",
+                                "train.checkpoint_interval=2",
+                                "eval.episodes=10",
+                                "eval.num_envs=5"};
   o.insert(o.end(), extra.begin(), extra.end());
   return Config::load(std::string(testing_util::kSourceDir) +
                           "/configs/shapes/s30_red_tarmac.yaml",
@@ -109,8 +117,9 @@ TEST(ImageEncoder, ConfigErrorsNameTheKey) {
       "model.image"));
   EXPECT_TRUE(ThrowsInputError(
       [&] {
-        MakePolicy(Config::load(path, {"model.encoder=conv", "model.image=5x5x3",
-                                       "model.conv_layers=8:7:1"}));
+        MakePolicy(
+            Config::load(path, {"model.encoder=conv", "model.image=5x5x3",
+                                "model.conv_layers=8:7:1"}));
       },
       "model.conv_layers"));
   EXPECT_TRUE(ThrowsInputError(

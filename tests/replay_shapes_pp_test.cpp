@@ -28,8 +28,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing_util::CommandResult;
-using testing_util::CountInMap;
 using testing_util::CountColor;
+using testing_util::CountInMap;
 using testing_util::ReadFile;
 using testing_util::RunCli;
 using testing_util::ScratchDir;

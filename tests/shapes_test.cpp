@@ -408,8 +408,8 @@ TEST(ShapesEnvTest, TeamRewardAndSuccessAtTheLastStep) {
 }
 
 TEST(ShapesEnvTest, CellGoalRegionCountsEveryPixelOfTheCell) {
-  auto env = make_shapes({{"goals", "red,blue"}, {"num_agents", "2"},
-                          {"goal_region", "cell"}});
+  auto env = make_shapes(
+      {{"goals", "red,blue"}, {"num_agents", "2"}, {"goal_region", "cell"}});
   env->set_image(0, two_shapes());
   // Cell (0, 0) (pixels 0..9) holds the red square, (0, 1) is empty, (2, 2)
   // (pixels 20..29) holds the blue circle.

@@ -113,7 +113,7 @@ class ShapesEnv : public BatchedEnv {
   int step_size_ = 2;
   double empty_prob_ = 0.2;
   bool cell_goal_ = false;  // goal_region == "cell"
-  float coord_scale_ = 0;  // 1 / (size - 1)
+  float coord_scale_ = 0;   // 1 / (size - 1)
 
   // Per-agent state [E][N].
   std::vector<int32_t> row_;

@@ -205,8 +205,9 @@ void record_replays(Policy& policy, const Config& config,
             ReplayAgent& a = step.agents[i];
             if (!a.alive) continue;
             a.gate_open =
-                rollout.gate[(static_cast<size_t>(step.t) * batch + e) * n +
-                             i] > 0.5f;
+                rollout
+                    .gate[(static_cast<size_t>(step.t) * batch + e) * n + i] >
+                0.5f;
           }
         }
       }

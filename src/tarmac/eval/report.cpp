@@ -232,9 +232,10 @@ Report build_report(const std::vector<RunData>& runs,
   }
   if (!options.paper.empty() && unmatched.size() == options.paper.size()) {
     std::string names;
-    for (const auto& name : unmatched) names += (names.empty() ? "" : ", ") + name;
-    report.warnings.push_back("no paper number matches a group (paper file: " +
-                              names + ")");
+    for (const auto& name : unmatched)
+      names += (names.empty() ? "" : ", ") + name;
+    report.warnings.push_back(
+        "no paper number matches a group (paper file: " + names + ")");
   }
   return report;
 }

@@ -28,9 +28,9 @@ struct CommOptions {
   // none | mean | commnet | tarmac | ic3net | ic3net_tarmac (gated, see
   // gated_comm.h)
   std::string kind = "tarmac";
-  int hidden = 128;             // H, size of the agents' hidden states
-  int key_dim = 16;             // d_k, signature and query size (TarMAC)
-  int value_dim = 32;           // d_v, message value size (mean, TarMAC)
+  int hidden = 128;    // H, size of the agents' hidden states
+  int key_dim = 16;    // d_k, signature and query size (TarMAC)
+  int value_dim = 32;  // d_v, message value size (mean, TarMAC)
   int rounds = 1;  // R, communication rounds per step (TarMAC, ic3net_tarmac)
   // Gated kinds: a closed gate also stops the agent receiving (IC3Net, whose
   // silent agents "act as dead for comm purposes"); false: it only stops

@@ -57,8 +57,8 @@ std::shared_ptr<CommModule> make_gated_comm(const CommOptions& o) {
   if (o.kind == "ic3net")
     return std::make_shared<Ic3NetComm>(o.hidden, o.gate_blocks_receiving);
   if (o.kind == "ic3net_tarmac") {
-    return std::make_shared<Ic3NetTarmacComm>(o.hidden, o.key_dim, o.value_dim,
-                                              o.rounds, o.gate_blocks_receiving);
+    return std::make_shared<Ic3NetTarmacComm>(
+        o.hidden, o.key_dim, o.value_dim, o.rounds, o.gate_blocks_receiving);
   }
   throw InputError("communication module '" + o.kind + "' has no gate");
 }

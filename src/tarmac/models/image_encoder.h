@@ -69,7 +69,7 @@ class ImageEncoderImpl : public torch::nn::Module {
  private:
   ImageEncoderOptions image_;
   int dense_dim_;
-  int conv_dim_ = 0;     // flattened convolution output
+  int conv_dim_ = 0;  // flattened convolution output
   double conv_flops_ = 0;
   torch::nn::Sequential convs_{nullptr};
   SparseEncoder head_{nullptr};

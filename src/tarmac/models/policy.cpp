@@ -45,8 +45,7 @@ PolicyImpl::PolicyImpl(const PolicyOptions& options) : options_(options) {
 }
 
 torch::Tensor PolicyImpl::encode(const ObsBatch& obs) {
-  return image_encoder_ ? image_encoder_->forward(obs)
-                        : encoder_->forward(obs);
+  return image_encoder_ ? image_encoder_->forward(obs) : encoder_->forward(obs);
 }
 
 PolicyState PolicyImpl::initial_state(int num_envs, int max_agents) const {
@@ -69,9 +68,9 @@ PolicyStep PolicyImpl::step(const ObsBatch& obs, const torch::Tensor& alive,
                             const PolicyState& state) {
   const int64_t e = alive.size(0), n = alive.size(1),
                 hidden = options_.comm.hidden;
-  torch::Tensor message =
-      comm_->message_dim() > 0 ? state.message.reshape({e * n, -1})
-                               : torch::Tensor();
+  torch::Tensor message = comm_->message_dim() > 0
+                              ? state.message.reshape({e * n, -1})
+                              : torch::Tensor();
   torch::Tensor h_prev = state.h.reshape({e * n, hidden});
   torch::Tensor rows = alive.reshape({e * n}).nonzero().squeeze(1);
   torch::Tensor h;
@@ -144,9 +143,9 @@ torch::Tensor PolicyImpl::value(const torch::Tensor& h,
   // out of every loss.
   const int64_t width = input.size(3);
   torch::Tensor rows = alive.reshape({-1}).nonzero().squeeze(1);
-  torch::Tensor v = critic_out_->forward(torch::relu(critic_in_->forward(
-                                           input.reshape({-1, width})
-                                               .index_select(0, rows))))
+  torch::Tensor v = critic_out_
+                        ->forward(torch::relu(critic_in_->forward(
+                            input.reshape({-1, width}).index_select(0, rows))))
                         .squeeze(1);
   return torch::zeros({alive.numel()}, v.options())
       .index_copy(0, rows, v)
@@ -161,8 +160,7 @@ double PolicyImpl::actor_flops_per_agent(int n) const {
   const double encoder =
       image_encoder_ ? image_encoder_->flops_per_row(options_.sparse_slots)
                      : encoder_->flops_per_row(options_.sparse_slots);
-  return encoder + gru + head +
-         comm_->flops_per_agent(n);
+  return encoder + gru + head + comm_->flops_per_agent(n);
 }
 
 double PolicyImpl::critic_flops_per_agent() const {

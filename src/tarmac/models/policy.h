@@ -83,9 +83,7 @@ class PolicyImpl : public torch::nn::Module {
 
   // Applies `ablation` to every message the following steps produce
   // (evaluation only; the default kNone leaves the policy unchanged).
-  void set_message_ablation(MessageAblation ablation) {
-    ablation_ = ablation;
-  }
+  void set_message_ablation(MessageAblation ablation) { ablation_ = ablation; }
 
   // True when the communication module is IC3Net-gated (models/gated_comm.h).
   bool gated() const { return !gate_head_.is_empty(); }

@@ -5,9 +5,8 @@ namespace tarmac {
 std::vector<float> gae_advantages(const std::vector<float>& reward,
                                   const std::vector<float>& continues,
                                   const std::vector<float>& alive,
-                                  const std::vector<float>& value,
-                                  int t_count, size_t agents, float gamma,
-                                  float lambda) {
+                                  const std::vector<float>& value, int t_count,
+                                  size_t agents, float gamma, float lambda) {
   std::vector<float> adv(static_cast<size_t>(t_count) * agents, 0.f);
   for (int t = t_count - 1; t >= 0; --t) {
     for (size_t k = 0; k < agents; ++k) {
@@ -35,7 +34,8 @@ std::vector<float> team_returns(const std::vector<float>& reward,
     for (int e = 0; e < num_envs; ++e) {
       const size_t base = t * width + static_cast<size_t>(e) * agents;
       float team = 0.f;
-      for (int i = 0; i < agents; ++i) team += alive[base + i] * reward[base + i];
+      for (int i = 0; i < agents; ++i)
+        team += alive[base + i] * reward[base + i];
       g[e] = team + gamma * g[e];
       for (int i = 0; i < agents; ++i) {
         if (alive[base + i] != 0.f) out[base + i] = g[e];

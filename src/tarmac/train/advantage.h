@@ -16,9 +16,8 @@ namespace tarmac {
 std::vector<float> gae_advantages(const std::vector<float>& reward,
                                   const std::vector<float>& continues,
                                   const std::vector<float>& alive,
-                                  const std::vector<float>& value,
-                                  int t_count, size_t agents, float gamma,
-                                  float lambda);
+                                  const std::vector<float>& value, int t_count,
+                                  size_t agents, float gamma, float lambda);
 
 // The team's discounted return (train.team_reward), the paper's global reward
 // (section 3: "the agent team receives a global reward"; CommNet's Traffic

@@ -279,8 +279,8 @@ PolicyOptions Config::policy_options(const EnvSpec& spec) const {
     o.image = parse_image_shape(image, "model.image");
     // Whether the image and the convolutions fit the observation is checked
     // by ImageEncoderImpl, which names the key.
-    o.image.layers = parse_conv_layers(get_string("model.conv_layers"),
-                                       "model.conv_layers");
+    o.image.layers =
+        parse_conv_layers(get_string("model.conv_layers"), "model.conv_layers");
   } else if (!image.empty()) {
     throw InputError("model.image: set only with model.encoder conv");
   }
