@@ -4,7 +4,7 @@ trained, zeroed, and shuffled across environments (--ablate-messages), on the
 same episodes. Prints a Markdown table of success rates, one row per checkpoint,
 and writes the raw results as JSON lines to --json if given.
 
-Usage: scripts/ablation_table.py [--episodes N] [--seed S] [--json FILE] CHECKPOINT...
+Usage: scripts/ablation_table.py [--episodes N] [--seed S] [--json FILE [--append]] CHECKPOINT...
        scripts/ablation_table.py --from-json FILE   (the table again, from saved results)
 The binary is $TARMAC (default ./build/tarmac). Environments whose evaluation reports
 steps_taken (Predator-Prey, houses) get the mean steps beside the success rate."""
@@ -31,6 +31,8 @@ def main():
     p.add_argument("--episodes", type=int, default=1000)
     p.add_argument("--seed", type=int, default=1000003)
     p.add_argument("--json", help="also write every result here, one JSON object per line")
+    p.add_argument("--append", action="store_true",
+                   help="add to the --json file instead of replacing it")
     p.add_argument("--from-json", help="print the table of results saved with --json")
     p.add_argument("checkpoints", nargs="*")
     args = p.parse_args()
@@ -49,7 +51,7 @@ def main():
         print(f"[ablation] {ckpt}: " + ", ".join(
             f"{m} {res[m]['success_rate']:.3f}" for m in MODES), file=sys.stderr)
     if args.json:
-        with open(args.json, "w") as f:
+        with open(args.json, "a" if args.append else "w") as f:
             for ckpt, res in rows:
                 for m in MODES:
                     f.write(json.dumps({"checkpoint": ckpt, "ablation": m, "seed": args.seed,
