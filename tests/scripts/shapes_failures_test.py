@@ -1,16 +1,14 @@
 #!/usr/bin/env python3
 """scripts/shapes_failures.py on a hand-built 20x20 replay (run by CTest)."""
-import importlib.util
 import json
 import os
+import sys
 import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SPEC = importlib.util.spec_from_file_location(
-    "shapes_failures", os.path.join(HERE, "..", "..", "scripts", "shapes_failures.py"))
-shapes_failures = importlib.util.module_from_spec(SPEC)
-SPEC.loader.exec_module(shapes_failures)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+import shapes_failures  # noqa: E402
 
 
 def image():

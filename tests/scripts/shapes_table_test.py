@@ -1,6 +1,5 @@
 #!/usr/bin/env python3
 """scripts/shapes_table.py on a hand-built run tree (run by CTest)."""
-import importlib.util
 import json
 import os
 import sys
@@ -10,9 +9,7 @@ import unittest
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPTS = os.path.join(HERE, "..", "..", "scripts")
 sys.path.insert(0, SCRIPTS)
-SPEC = importlib.util.spec_from_file_location("shapes_table", os.path.join(SCRIPTS, "shapes_table.py"))
-shapes_table = importlib.util.module_from_spec(SPEC)
-SPEC.loader.exec_module(shapes_table)
+import shapes_table  # noqa: E402
 PAPER = os.path.join(HERE, "..", "..", "experiments", "paper_shapes.yaml")
 
 

@@ -1,16 +1,14 @@
 #!/usr/bin/env python3
 """scripts/tj_collisions.py on a hand-built Traffic Junction replay (run by CTest)."""
-import importlib.util
 import json
 import os
+import sys
 import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SPEC = importlib.util.spec_from_file_location(
-    "tj_collisions", os.path.join(HERE, "..", "..", "scripts", "tj_collisions.py"))
-tj_collisions = importlib.util.module_from_spec(SPEC)
-SPEC.loader.exec_module(tj_collisions)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+import tj_collisions  # noqa: E402
 
 GAS, BRAKE = 0, 1
 
