@@ -125,7 +125,7 @@ def play(ep, mover, shared):
             if known:
                 pos[a] = mover.toward(pos[a], lambda p: min(mover.to_pixel(p, q) for q in known))
                 continue
-            open_cells = [k for k, reg in enumerate(ep.cell_regions)
+            open_cells = [k for k in range(len(ep.cell_regions))
                           if not any(q in seen for q in centre_pixels(ep, k))]
             if not open_cells:
                 continue
