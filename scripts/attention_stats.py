@@ -10,12 +10,11 @@ all rows with at least two senders: the mean entropy divided by that of uniform 
 mean weight on the receiver's own message, and the fraction of rows whose largest weight is
 above 0.5.
 """
-import argparse
-import glob
 import json
 import math
-import os
 import sys
+
+from replay_util import parse_replay_args
 
 
 def row_stats(files, round_index=-1):
@@ -43,14 +42,8 @@ def row_stats(files, round_index=-1):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("replays")
-    p.add_argument("--round", type=int, default=-1, help="communication round, from 0 (-1: last)")
-    p.add_argument("--json", action="store_true", help="one JSON object instead of text")
-    args = p.parse_args()
-    files = sorted(glob.glob(os.path.join(args.replays, "episode_*.jsonl")))
-    if not files:
-        sys.exit(f"no episode_*.jsonl in {args.replays}")
+    args, files = parse_replay_args(__doc__, [(["--round"], dict(
+        type=int, default=-1, help="communication round, from 0 (-1: last)"))], json_flag=True)
     s = row_stats(files, args.round)
     n = s["rows"]
     if n == 0:

@@ -11,12 +11,11 @@ the final one) and asks: is it on its goal after the last step; did a goal pixel
 prints the split of the agents that failed, the failure rate by number of goal shapes in the
 image, and the cells where the failing agents ended.
 """
-import argparse
 import collections
-import glob
 import json
-import os
 import sys
+
+from replay_util import parse_replay_args
 
 COLOURS = {"red", "green", "blue"}
 KINDS = {"circle", "square", "triangle"}
@@ -102,12 +101,7 @@ def analyse(files):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("replays")
-    args = p.parse_args()
-    files = sorted(glob.glob(os.path.join(args.replays, "episode_*.jsonl")))
-    if not files:
-        sys.exit(f"no episode_*.jsonl in {args.replays}")
+    args, files = parse_replay_args(__doc__)
     res = analyse(files)
     by_count = res["by_count"]
     agents = sum(v[0] for v in by_count.values())

@@ -18,14 +18,13 @@ agent on its goal after the last step):
   policy can do better.
 The learnt policies' success in the same episodes is the replays' own (`learnt`).
 """
-import argparse
-import glob
 import json
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from shapes_failures import Scene, parse_goal  # noqa: E402
+from replay_util import parse_replay_args  # noqa: E402
 
 HALF = 2  # the 5x5 patch
 INF = 10 ** 9
@@ -171,13 +170,7 @@ def evaluate(files):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("replays")
-    p.add_argument("--json", action="store_true", help="one JSON object instead of the table")
-    args = p.parse_args()
-    files = sorted(glob.glob(os.path.join(args.replays, "episode_*.jsonl")))
-    if not files:
-        sys.exit(f"no episode_*.jsonl in {args.replays}")
+    args, files = parse_replay_args(__doc__, json_flag=True)
     res = evaluate(files)
     if args.json:
         print(json.dumps({"episodes": len(files), **{

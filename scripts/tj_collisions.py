@@ -13,12 +13,11 @@ them, and whether the cars were within each other's (2v+1)x(2v+1) view at t (vis
 every preset): what a car could have known without messages. It also prints the cells with the
 most new incidents and the number of episodes that failed.
 """
-import argparse
 import collections
-import glob
 import json
-import os
 import sys
+
+from replay_util import parse_replay_args
 
 
 def shared_cells(agents):
@@ -74,13 +73,7 @@ def analyse(files, vision):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--vision", type=int, default=1)
-    p.add_argument("replays")
-    args = p.parse_args()
-    files = sorted(glob.glob(os.path.join(args.replays, "episode_*.jsonl")))
-    if not files:
-        sys.exit(f"no episode_*.jsonl in {args.replays}")
+    args, files = parse_replay_args(__doc__, [(["--vision"], dict(type=int, default=1))])
     res = analyse(files, args.vision)
     kinds, actions, cells = res["kinds"], res["actions"], res["cells"]
     incidents, confident, in_view = res["incidents"], res["confident"], res["in_view"]

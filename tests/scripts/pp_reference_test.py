@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""scripts/pp_reference.py on hand-built 3x3 and 5x5 replays (run by CTest).
+
+Cells are (row, col). The walks below are worked out by hand in the comments: a searching
+predator goes to its nearest unseen cell, ties to the lowest (row, col), moving rows first.
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPT = os.path.join(HERE, "..", "..", "scripts", "pp_reference.py")
+sys.path.insert(0, os.path.dirname(SCRIPT))
+import pp_reference  # noqa: E402
+
+
+def rows(starts, prey, dim=3, vision=0, max_steps=20, learnt_steps=7.0, success=True):
+    head = {"schema": "tarmac-replay", "max_steps": max_steps,
+            "env": {"name": "predator_prey", "params": {}},
+            "scene": {"dim": dim, "vision": vision, "predators": len(starts), "prey": list(prey),
+                      "prey_comm": False}}
+    step = {"t": 0, "agents": [{"pos": list(p)} for p in starts]}
+    footer = {"footer": True, "success": success, "steps": int(learnt_steps),
+              "metrics": {"steps_taken": learnt_steps, "success": float(success)}}
+    return [head, step, footer]
+
+
+def episode(*args, **kwargs):
+    return pp_reference.Episode(rows(*args, **kwargs))
+
+
+class PredatorPreyReferenceTest(unittest.TestCase):
+    def test_one_predator_sweeps_the_grid(self):
+        # From (0,0): (0,1), (0,2), (1,2), (1,1), (1,0), (2,0), (2,1), then onto the prey at
+        # (2,2): 8 moves. Without teammates, shared play is the same walk.
+        ep = episode([(0, 0)], (2, 2))
+        self.assertEqual(pp_reference.play(ep, False), (8, True))
+        self.assertEqual(pp_reference.play(ep, True), (8, True))
+        self.assertEqual(pp_reference.oracle(ep), (4, True))
+        ep = episode([(0, 0)], (2, 2), max_steps=7)
+        self.assertEqual(pp_reference.play(ep, False), (7, False))
+        ep = episode([(0, 0)], (2, 2), max_steps=3)
+        self.assertEqual(pp_reference.oracle(ep), (3, False))
+
+    def test_messages_and_their_delay(self):
+        # Prey at (2,0), predators A at (0,0) and B at (0,2).
+        # Search: A walks (0,1), (0,2), (1,2), (1,1), (1,0), (2,0): on the prey after 6 moves.
+        # B walks (0,1), (0,0), (1,0), (1,1), (1,2), (2,2), (2,1), (2,0): 8 moves.
+        # Shared, one step late: A takes (0,1) and B, whose nearest (0,1) is taken, (1,2); then
+        # A (1,1), B (2,2); A (1,0), B (2,1); A steps onto the prey at move 4 while B, its only
+        # free unseen cell (1,0), moves up to (1,1). At move 5 B has not heard yet and heads for
+        # (2,0), the one cell it does not know, to (2,1); at move 6 it knows and steps on: 6.
+        # Same step: at move 4 B knows (2,1) is seen and (2,0) is the only unseen cell: 4.
+        ep = episode([(0, 0), (0, 2)], (2, 0))
+        self.assertEqual(pp_reference.play(ep, False), (8, True))
+        self.assertEqual(pp_reference.play(ep, True), (6, True))
+        self.assertEqual(pp_reference.play(ep, True, delay=0), (4, True))
+        self.assertEqual(pp_reference.oracle(ep), (4, True))
+
+    def test_vision_one_sees_the_neighbours(self):
+        # On 5x5 with vision 1 the prey at (1,1) is in view from (0,0): down, then right.
+        ep = episode([(0, 0)], (1, 1), dim=5, vision=1)
+        self.assertEqual(pp_reference.play(ep, False), (2, True))
+        self.assertEqual(ep.window((0, 0)), {(0, 0), (0, 1), (1, 0), (1, 1)})
+
+    def test_script_averages_episodes(self):
+        with tempfile.TemporaryDirectory() as d:
+            for k, r in enumerate([rows([(0, 0)], (2, 2), learnt_steps=9.0),
+                                   rows([(0, 0), (0, 2)], (2, 0), learnt_steps=20.0,
+                                        success=False)]):
+                with open(os.path.join(d, f"episode_{k:04d}.jsonl"), "w") as f:
+                    f.write("".join(json.dumps(x) + "\n" for x in r))
+            out = subprocess.run([sys.executable, SCRIPT, d, "--json"], check=True,
+                                 capture_output=True, text=True).stdout
+        res = json.loads(out)
+        self.assertEqual(res["episodes"], 2)
+        self.assertEqual(res["learnt"], {"steps_taken": 14.5, "success": 0.5})
+        self.assertEqual(res["search"], {"steps_taken": 8.0, "success": 1.0})
+        self.assertEqual(res["shared"], {"steps_taken": 7.0, "success": 1.0})
+        self.assertEqual(res["shared_same_step"], {"steps_taken": 6.0, "success": 1.0})
+        self.assertEqual(res["oracle"], {"steps_taken": 4.0, "success": 1.0})
+
+    def test_rejects_other_replays(self):
+        r = rows([(0, 0)], (2, 2))
+        r[0]["env"]["name"] = "shapes"
+        with self.assertRaises(ValueError):
+            pp_reference.Episode(r)
+        with self.assertRaises(ValueError):  # no footer: the replay was cut short
+            pp_reference.Episode(rows([(0, 0)], (2, 2))[:2])
+
+
+if __name__ == "__main__":
+    unittest.main()
