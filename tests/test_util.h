@@ -177,14 +177,15 @@ struct CommandResult {
 };
 
 // Runs `tarmac ARGS` in kSourceDir, capturing stdout and stderr (the latter
-// through a file in `scratch`).
-inline CommandResult RunCli(const std::string& args,
-                            const ScratchDir& scratch) {
+// through a file in `scratch`); `env` goes before the program, e.g.
+// "env -u VAR NAME=value".
+inline CommandResult RunCli(const std::string& args, const ScratchDir& scratch,
+                            const std::string& env = "") {
   static int calls = 0;
   const std::string err_path =
       scratch.Sub("stderr_" + std::to_string(calls++) + ".txt");
-  const std::string command = "cd " + ShellQuote(kSourceDir) + " && " +
-                              ShellQuote(kCliPath) + " " + args + " 2>" +
+  const std::string command = "cd " + ShellQuote(kSourceDir) + " && " + env +
+                              " " + ShellQuote(kCliPath) + " " + args + " 2>" +
                               ShellQuote(err_path);
   CommandResult result;
   FILE* pipe = ::popen(command.c_str(), "r");

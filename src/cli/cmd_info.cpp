@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "tarmac/envs/registry.h"
+#include "tarmac/util/kernels.h"
 #include "tarmac/util/system_info.h"
 
 namespace tarmac::cli {
@@ -23,6 +24,8 @@ void add_info_command(CLI::App& app) {
                 blas.library_path.c_str());
     if (!blas.config.empty())
       std::printf("BLAS config   %s\n", blas.config.c_str());
+    std::printf("kernels       %s\n",
+                describe_kernels(active_kernels()).c_str());
     std::printf("gemm 128^3    %.1f GFLOP/s on %d thread(s)\n",
                 measure_gemm_gflops(128, 128, 128, 0.3), at::get_num_threads());
     std::string envs;

@@ -3,12 +3,21 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "cli/commands.h"
+#include "tarmac/util/kernels.h"
 #include "tarmac/util/params.h"
 #include "tarmac/util/system_info.h"
 
 int main(int argc, char** argv) {
+  // Before anything calls LibTorch: may restart the program with pinned
+  // kernels (tarmac/util/kernels.h).
+  const std::string kernel_error = tarmac::pin_compute_kernels(argv);
+  if (!kernel_error.empty()) {
+    std::fprintf(stderr, "error: %s\n", kernel_error.c_str());
+    return 2;
+  }
   tarmac::tune_allocator();
   CLI::App app{
       "tarmac: targeted multi-agent communication (TarMAC, Das et al. 2019)"};

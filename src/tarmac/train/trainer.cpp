@@ -18,6 +18,7 @@
 #include "tarmac/train/checkpoint.h"
 #include "tarmac/train/ic3net_loss.h"
 #include "tarmac/train/rollout.h"
+#include "tarmac/util/kernels.h"
 #include "tarmac/util/parallel.h"
 #include "tarmac/util/params.h"
 #include "tarmac/util/rng.h"
@@ -578,6 +579,10 @@ bool Trainer::run(const std::atomic<bool>* stop) {
     log =
         std::make_unique<MetricsLog>(out_dir_, columns, resume_, start_update_);
 
+  if (root && progress_) {
+    std::fprintf(stderr, "[train] kernels %s\n",
+                 describe_kernels(active_kernels()).c_str());
+  }
   UpdateStats acc;
   acc.env_metrics.assign(names.size(), 0.0);
   int64_t acc_updates = 0;
