@@ -35,9 +35,9 @@ std::string pin_compute_kernels(char** argv) {
   if (mode == "native") return "";
   if (!mode.empty() && mode != "portable") {
     return std::string(kKernelsVariable) + "='" + mode +
-           "': expected portable (the default: the same numbers on every "
-           "x86-64 machine with AVX2) or native (each machine's fastest "
-           "kernels)";
+           "': expected portable (the default: AVX2 kernels, so that every "
+           "x86-64 machine with AVX2 computes alike) or native (each machine's "
+           "own kernels)";
   }
   if (!cpu_runs_portable_kernels()) return "";
   // ATen reads its variable on first use, so setting it here is enough.
