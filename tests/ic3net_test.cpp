@@ -299,6 +299,39 @@ TEST(Ic3NetPolicy, GateLogProbCarriesGradientToTheGateHead) {
               1e-5);
 }
 
+// The warm-up holds every gate open whatever the gate head says, leaves the
+// gate out of log_prob and entropy, and keeps the action sampling stream.
+TEST(Ic3NetPolicy, WarmupHoldsGatesOpenAndUntrained) {
+  const Config config = pp_config("ic3net_tarmac");
+  torch::manual_seed(3);
+  Policy policy = testing_util::MakePolicy(config);
+  set_linear(*policy, "gate_head", torch::zeros({2, 16}),
+             torch::tensor({50.f, -50.f}));  // silent, unless held open
+  set_linear(*policy, "action_head", torch::zeros({5, 16}), torch::zeros({5}));
+  auto env = make_env("predator_prey", config.env(), 2);
+  std::vector<Rng> rngs;
+  for (int e = 0; e < 2; ++e) {
+    env->reset(e, 1000 + e);
+    rngs.emplace_back(77 + e);
+  }
+  const Rollout held = collect_rollout(policy, *env, rngs, false, false, 0,
+                                       nullptr, /*gates_open=*/true);
+  float open = 0, acted = 0;
+  for (size_t k = 0; k < held.gate.size(); ++k) {
+    open += held.gate[k];
+    acted += held.alive[k];
+  }
+  EXPECT_GT(acted, 0.f);
+  EXPECT_EQ(open, acted);
+  // Uniform actions: the log-density and entropy are the action's alone.
+  EXPECT_NEAR(held.entropy[0][0][0].item<float>(), std::log(5.0), 1e-5);
+  EXPECT_NEAR(held.log_prob[0][0][0].item<float>(), -std::log(5.0), 1e-5);
+  const Rollout closed = run_pp(policy, config, 2, false, false);
+  // With uniform action heads the actions do not depend on the messages, so
+  // equal actions show that the gate draws were still taken.
+  EXPECT_EQ(held.actions, closed.actions);
+}
+
 TEST(Ic3NetPolicy, RolloutIsDeterministic) {
   const Config config = pp_config("ic3net_tarmac", {"model.rounds=2"});
   torch::manual_seed(6);
@@ -376,6 +409,18 @@ TEST(Ic3NetTrainer, UpdatesAreDeterministicAcrossThreads) {
   EXPECT_EQ(runs[0].value_loss, runs[1].value_loss);
   EXPECT_EQ(runs[0].gate_open, runs[1].gate_open);
   EXPECT_EQ(weights[0], weights[1]);
+}
+
+TEST(Ic3NetTrainer, GateWarmupNeedsAGatedKind) {
+  testing_util::ScratchDir dir;
+  const Config config = pp_config(
+      "tarmac", {"train.gate_warmup=10", "train.num_envs=2", "train.shards=1"});
+  try {
+    Trainer trainer(config, dir.Sub("run"), false, false);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(testing_util::Contains(e.what(), "train.gate_warmup"));
+  }
 }
 
 TEST(Ic3NetTrainer, RunLogsGateOpen) {

@@ -105,6 +105,11 @@ std::vector<ParamDef> main_defs() {
        "agent-steps of a batch"},
       {"train.max_grad_norm", T::kDouble, "0.5",
        "gradient-norm clipping threshold (0: none)", 0, 1e9},
+      {"train.gate_warmup", T::kInt, "0",
+       "gated kinds: updates at the start during which every gate is held "
+       "open and not trained, so the messages become useful before an agent "
+       "can learn to close its gate",
+       0, kMaxInt},
       {"train.bptt", T::kInt, "0",
        "truncated BPTT length in steps (0: whole episode)", 0, kMaxInt},
       {"train.shards", T::kInt, "2",

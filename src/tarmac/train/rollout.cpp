@@ -27,8 +27,8 @@ ObsBatch observation_tensors(const BatchedEnv& env) {
 
 Rollout collect_rollout(Policy& policy, BatchedEnv& env,
                         std::vector<Rng>& action_rngs, bool greedy,
-                        bool with_grad, int bptt,
-                        const StepObserver& observer) {
+                        bool with_grad, int bptt, const StepObserver& observer,
+                        bool gates_open) {
   const EnvSpec& s = env.spec();
   const int e_count = s.num_envs, n = s.max_agents, a_count = s.num_actions;
   const size_t agents = static_cast<size_t>(e_count) * n;
@@ -105,6 +105,7 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env,
           const float p_silent = gp[2 * k];
           gates[k] = greedy ? (gp[2 * k + 1] > p_silent ? 1 : 0)
                             : (action_rngs[e].uniform() < p_silent ? 0 : 1);
+          if (gates_open) gates[k] = 1;
         }
       }
     }
@@ -117,9 +118,11 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env,
       torch::Tensor g_t =
           torch::from_blob(gates.data(), {e_count, n}, torch::kInt32)
               .to(torch::kInt64);
-      step_log_prob =
-          step_log_prob + gate_log_p.gather(2, g_t.unsqueeze(2)).squeeze(2);
-      step_entropy = step_entropy - (gate_p_t * gate_log_p).sum(2);
+      if (!gates_open) {
+        step_log_prob =
+            step_log_prob + gate_log_p.gather(2, g_t.unsqueeze(2)).squeeze(2);
+        step_entropy = step_entropy - (gate_p_t * gate_log_p).sum(2);
+      }
       policy->communicate(&out, alive_t, g_t.to(torch::kFloat32));
       r.gate.insert(r.gate.end(), gates.begin(), gates.end());
     }

@@ -52,11 +52,14 @@ ObsBatch observation_tensors(const BatchedEnv& env);
 // agent then draws its gate from the same generator right after its action,
 // and the messages are sent only by the agents whose gate is open. With
 // `with_grad` the autograd graph is kept for a backward pass; `bptt` > 0 cuts
-// it every `bptt` steps.
+// it every `bptt` steps. With `gates_open` every alive agent's gate is held
+// open (the draw is still taken, so the sampling stream is unchanged) and the
+// gate adds nothing to log_prob or entropy: the gate warm-up of training.
 Rollout collect_rollout(Policy& policy, BatchedEnv& env,
                         std::vector<Rng>& action_rngs, bool greedy,
                         bool with_grad, int bptt = 0,
-                        const StepObserver& observer = nullptr);
+                        const StepObserver& observer = nullptr,
+                        bool gates_open = false);
 
 }  // namespace tarmac
 

@@ -14,6 +14,7 @@
 
 #include "tarmac/envs/registry.h"
 #include "tarmac/eval/evaluate.h"
+#include "tarmac/models/gated_comm.h"
 #include "tarmac/train/advantage.h"
 #include "tarmac/train/checkpoint.h"
 #include "tarmac/train/ic3net_loss.h"
@@ -128,6 +129,12 @@ void Trainer::check_split(const Config& config, int world_size) {
     throw InputError(
         "train.gae_lambda: only train.algo a2c uses it (ic3net's REINFORCE "
         "baseline subtracts from the return); leave it at 1");
+  }
+  if (config.get_int("train.gate_warmup") > 0 &&
+      !is_gated_comm(config.get_string("model.comm"))) {
+    throw InputError(
+        "train.gate_warmup: only the gated model.comm kinds (ic3net, "
+        "ic3net_tarmac) have gates to hold open; leave it at 0");
   }
   if (config.get_bool("train.team_reward")) {
     if (config.get_string("train.algo") == "ic3net") {
@@ -256,9 +263,10 @@ void Trainer::shard_forward(int index, int64_t update, torch::Tensor& sums) {
     sh.env->reset(e, derive_seed(update_seed, 2 * global));
     rngs.emplace_back(derive_seed(update_seed, 2 * global + 1));
   }
-  Rollout r =
-      collect_rollout(policy_, *sh.env, rngs, /*greedy=*/false,
-                      /*with_grad=*/true, config_.get_int("train.bptt"));
+  Rollout r = collect_rollout(
+      policy_, *sh.env, rngs, /*greedy=*/false,
+      /*with_grad=*/true, config_.get_int("train.bptt"), nullptr,
+      /*gates_open=*/update < config_.get_int("train.gate_warmup"));
   const int t_count = r.steps;
   const size_t agents = static_cast<size_t>(e_count) * n;
   // Per-agent discounted returns; an agent's return stops where it leaves the
