@@ -24,6 +24,10 @@ model:
 train:
   algo: ic3net
   mean_ratio: 0.0
+  # Every gate held open and untrained for the first 2500 updates (half of the budget of
+  # experiments/pp_*_warm.yaml); without it the gates shut before the messages mean anything
+  # (results/predator_prey.md, "Gate warm-up"). IC3Net has no warm-up.
+  gate_warmup: 2500
   num_envs: 64
   shards: 2
   updates: 20000
