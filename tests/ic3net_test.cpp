@@ -305,8 +305,9 @@ TEST(Ic3NetPolicy, WarmupHoldsGatesOpenAndUntrained) {
   const Config config = pp_config("ic3net_tarmac");
   torch::manual_seed(3);
   Policy policy = testing_util::MakePolicy(config);
-  set_linear(*policy, "gate_head", torch::zeros({2, 16}),
-             torch::tensor({50.f, -50.f}));  // silent, unless held open
+  // Uniform gates and actions: a gate term would add log 2 to the entropy and
+  // subtract it from the log-density.
+  set_linear(*policy, "gate_head", torch::zeros({2, 16}), torch::zeros({2}));
   set_linear(*policy, "action_head", torch::zeros({5, 16}), torch::zeros({5}));
   auto env = make_env("predator_prey", config.env(), 2);
   std::vector<Rng> rngs;
@@ -323,13 +324,18 @@ TEST(Ic3NetPolicy, WarmupHoldsGatesOpenAndUntrained) {
   }
   EXPECT_GT(acted, 0.f);
   EXPECT_EQ(open, acted);
-  // Uniform actions: the log-density and entropy are the action's alone.
-  EXPECT_NEAR(held.entropy[0][0][0].item<float>(), std::log(5.0), 1e-5);
-  EXPECT_NEAR(held.log_prob[0][0][0].item<float>(), -std::log(5.0), 1e-5);
-  const Rollout closed = run_pp(policy, config, 2, false, false);
-  // With uniform action heads the actions do not depend on the messages, so
-  // equal actions show that the gate draws were still taken.
-  EXPECT_EQ(held.actions, closed.actions);
+  for (size_t t = 0; t < held.entropy.size(); ++t) {
+    const torch::Tensor log5 = torch::full_like(held.entropy[t], std::log(5.0));
+    EXPECT_TRUE(torch::allclose(held.entropy[t], log5, 1e-5, 1e-5));
+    EXPECT_TRUE(torch::allclose(held.log_prob[t], -log5, 1e-5, 1e-5));
+  }
+  // Sampled gates (half of them closed) give the same actions: the actions
+  // do not depend on the messages here, so the gate draws were still taken.
+  const Rollout sampled = run_pp(policy, config, 2, false, false);
+  float sampled_open = 0;
+  for (float g : sampled.gate) sampled_open += g;
+  EXPECT_LT(sampled_open, acted);
+  EXPECT_EQ(held.actions, sampled.actions);
 }
 
 TEST(Ic3NetPolicy, RolloutIsDeterministic) {
@@ -412,15 +418,39 @@ TEST(Ic3NetTrainer, UpdatesAreDeterministicAcrossThreads) {
 }
 
 TEST(Ic3NetTrainer, GateWarmupNeedsAGatedKind) {
+  const std::vector<std::string> warm = {"train.gate_warmup=10"};
+  EXPECT_TRUE(testing_util::ThrowsInputError(
+      [&] { Trainer::check_split(pp_config("tarmac", warm), 1); },
+      "train.gate_warmup"));
+  Trainer::check_split(pp_config("ic3net_tarmac", warm), 1);  // accepted
+}
+
+// With a one-update warm-up the gate head is left alone by update 0 and
+// trained by update 1, while the other weights change at both.
+TEST(Ic3NetTrainer, GateWarmupFreezesTheGateHeadForItsUpdates) {
   testing_util::ScratchDir dir;
-  const Config config = pp_config(
-      "tarmac", {"train.gate_warmup=10", "train.num_envs=2", "train.shards=1"});
-  try {
-    Trainer trainer(config, dir.Sub("run"), false, false);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_TRUE(testing_util::Contains(e.what(), "train.gate_warmup"));
-  }
+  const Config config =
+      pp_config("ic3net_tarmac",
+                {"train.algo=ic3net", "train.num_envs=4", "train.shards=2",
+                 "train.threads=1", "train.max_grad_norm=0", "eval.episodes=0",
+                 "train.updates=2", "train.gate_warmup=1"});
+  Trainer trainer(config, dir.Sub("run"), false, false);
+  auto snapshot = [&](const std::string& name) {
+    for (const auto& p : trainer.policy()->named_parameters())
+      if (p.key() == name) return p.value().detach().clone();
+    ADD_FAILURE() << "no parameter " << name;
+    return torch::Tensor();
+  };
+  const torch::Tensor gate0 = snapshot("gate_head.weight");
+  const torch::Tensor action0 = snapshot("action_head.weight");
+  const UpdateStats first = trainer.train_update(0);
+  EXPECT_EQ(first.gate_open, first.agent_steps);
+  const torch::Tensor gate1 = snapshot("gate_head.weight");
+  EXPECT_TRUE(torch::equal(gate0, gate1));
+  EXPECT_FALSE(torch::equal(action0, snapshot("action_head.weight")));
+  const UpdateStats second = trainer.train_update(1);
+  EXPECT_LT(second.gate_open, second.agent_steps);
+  EXPECT_FALSE(torch::equal(gate1, snapshot("gate_head.weight")));
 }
 
 TEST(Ic3NetTrainer, RunLogsGateOpen) {

@@ -591,6 +591,16 @@ bool Trainer::run(const std::atomic<bool>* stop) {
     std::fprintf(stderr, "[train] kernels %s\n",
                  describe_kernels(active_kernels()).c_str());
   }
+  // Not an error: a short run of a warm-up config is a legitimate smoke test.
+  if (root && config_.get_int("train.gate_warmup") >=
+                  config_.get_int("train.updates")) {
+    std::fprintf(stderr,
+                 "[train] warning: train.gate_warmup (%d) >= train.updates "
+                 "(%d): the gates are never trained, and the evaluation "
+                 "samples them from the untrained gate head\n",
+                 config_.get_int("train.gate_warmup"),
+                 config_.get_int("train.updates"));
+  }
   UpdateStats acc;
   acc.env_metrics.assign(names.size(), 0.0);
   int64_t acc_updates = 0;
