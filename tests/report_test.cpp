@@ -291,6 +291,10 @@ TEST(Report, GroupsByConfigValues) {
   EXPECT_EQ(report.groups[0].name, "comm=tarmac, rounds=1");
   EXPECT_EQ(report.groups[1].name, "comm=tarmac, rounds=2");
   EXPECT_NEAR(report.groups[1].mean, 0.715, 1e-12);
+  // A key the runs' config.yaml lacks (an option added later) has its default.
+  options.group_by = {"model.rounds", "model.round_timing"};
+  EXPECT_EQ(build_report(load_all(dirs), options).groups[0].name,
+            "rounds=1, round_timing=next_step");
   options.group_by = {"model.missing"};
   EXPECT_TRUE(ThrowsInputError([&] { build_report(load_all(dirs), options); },
                                "config.yaml has no key 'model.missing'"));

@@ -18,6 +18,9 @@ env:
 model:
   comm: ic3net_tarmac
   rounds: 2
+  # Round 2 hears this step's observations, as IC3Net's comm passes (docs/predator_prey.md, "When
+  # the rounds are heard"); next_step is the paper's eq. 4, used by the runs before 2026-12-18.
+  round_timing: same_step
   hidden: 128
   key_dim: 16
   value_dim: 32

@@ -145,7 +145,7 @@ ReplayHeader make_header(const BatchedEnv& env, const ReplayEnvAdapter& adapter,
   h.action_names = adapter.action_names(env);
   h.scene = adapter.scene(env);
   h.comm = policy.comm.kind;
-  h.rounds = comm_weight_rounds(policy.comm);
+  h.rounds = comm_weight_rounds(policy);
   h.checkpoint = options.checkpoint;
   h.seed = options.seed;
   h.greedy = options.greedy;
@@ -154,10 +154,12 @@ ReplayHeader make_header(const BatchedEnv& env, const ReplayEnvAdapter& adapter,
 
 }  // namespace
 
-int comm_weight_rounds(const CommOptions& comm) {
+int comm_weight_rounds(const PolicyOptions& policy) {
+  const CommOptions& comm = policy.comm;
   if (comm.kind == "none") return 0;
-  return comm.kind == "tarmac" || comm.kind == "ic3net_tarmac" ? comm.rounds
-                                                               : 1;
+  const bool rounds = policy.same_step_rounds || comm.kind == "tarmac" ||
+                      comm.kind == "ic3net_tarmac";
+  return rounds ? comm.rounds : 1;
 }
 
 void record_replays(Policy& policy, const Config& config,

@@ -24,10 +24,10 @@ struct ReplayRecordOptions {
   std::string checkpoint;  // written into the headers
 };
 
-// Number of weight matrices per step the communication module `kind` returns
-// (tarmac, ic3net_tarmac: its rounds; mean, commnet, ic3net: 1, uniform
-// mixing; none: 0).
-int comm_weight_rounds(const CommOptions& comm);
+// Number of weight matrices per step a policy returns (tarmac, ic3net_tarmac,
+// and every kind with same-step rounds: its rounds; otherwise mean, commnet,
+// ic3net: 1, uniform mixing; none: 0).
+int comm_weight_rounds(const PolicyOptions& policy);
 
 // Plays the episodes with `policy` (built from `config`) without gradients and
 // hands each replay to `sink` in episode order. Episode k is evaluation

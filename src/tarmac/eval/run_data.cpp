@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tarmac/train/config.h"
 #include "tarmac/util/params.h"
 
 namespace tarmac {
@@ -101,6 +102,16 @@ void read_config(const std::string& path, RunData* run) {
     flatten(YAML::LoadFile(path), "", &run->config);
   } catch (const YAML::Exception& e) {
     throw InputError("cannot read '" + path + "': " + e.what());
+  }
+  // Keys added after the run was trained take their defaults, as when its
+  // config is loaded for training: runs from before and after a new option
+  // can then be grouped by it. A config that no longer loads keeps its own
+  // keys only.
+  try {
+    std::map<std::string, std::string> resolved;
+    flatten(YAML::Load(Config::load(path).to_yaml()), "", &resolved);
+    run->config.insert(resolved.begin(), resolved.end());
+  } catch (const std::exception&) {
   }
 }
 

@@ -15,7 +15,8 @@ struct RunData {
   // The directory as given.
   std::string dir;
   // config.yaml flattened to "section.key" -> value text ("seed", "env.name",
-  // "model.rounds", ...); empty when the run has no config.yaml.
+  // "model.rounds", ...), with the keys it lacks (options added after the run)
+  // at their defaults; empty when the run has no config.yaml.
   std::map<std::string, std::string> config;
   // The columns of metrics.csv in file order, and their values row by row.
   std::vector<std::string> columns;

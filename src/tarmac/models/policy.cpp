@@ -25,7 +25,9 @@ PolicyImpl::PolicyImpl(const PolicyOptions& options) : options_(options) {
         "encoder",
         SparseEncoder(options.dense_dim, options.sparse_dim, hidden));
   }
-  comm_ = register_module("comm", make_comm(options.comm));
+  CommOptions first_round = options.comm;
+  if (options.same_step_rounds) first_round.rounds = 1;
+  comm_ = register_module("comm", make_comm(first_round));
   gru_ = register_module("gru", torch::nn::GRUCell(torch::nn::GRUCellOptions(
                                     hidden + comm_->message_dim(), hidden)));
   action_head_ = register_module(
@@ -42,6 +44,12 @@ PolicyImpl::PolicyImpl(const PolicyOptions& options) : options_(options) {
     own_value_head_ =
         register_module("own_value_head", torch::nn::Linear(hidden, 1));
   }
+  if (options.same_step_rounds) {
+    for (int r = 2; r <= options.comm.rounds; ++r) {
+      round_comms_.push_back(register_module(
+          "round" + std::to_string(r) + "_comm", make_comm(first_round)));
+    }
+  }
 }
 
 torch::Tensor PolicyImpl::encode(const ObsBatch& obs) {
@@ -51,7 +59,8 @@ torch::Tensor PolicyImpl::encode(const ObsBatch& obs) {
 PolicyState PolicyImpl::initial_state(int num_envs, int max_agents) const {
   auto opts = torch::TensorOptions().dtype(torch::kFloat32);
   return {torch::zeros({num_envs, max_agents, options_.comm.hidden}, opts),
-          torch::zeros({num_envs, max_agents, comm_->message_dim()}, opts)};
+          torch::zeros({num_envs, max_agents, comm_->message_dim()}, opts),
+          torch::zeros({num_envs, max_agents}, opts)};
 }
 
 namespace {
@@ -73,25 +82,41 @@ PolicyStep PolicyImpl::step(const ObsBatch& obs, const torch::Tensor& alive,
                               : torch::Tensor();
   torch::Tensor h_prev = state.h.reshape({e * n, hidden});
   torch::Tensor rows = alive.reshape({e * n}).nonzero().squeeze(1);
-  torch::Tensor h;
-  if (rows.size(0) == e * n) {
-    h = gru_->forward(gru_input(encode(obs), message), h_prev);
+  // Only alive agents are encoded and stepped: in Traffic Junction most slots
+  // are empty most of the time, and the GRU is most of the actor's cost.
+  // Empty slots get the zero state directly.
+  const bool packed = rows.size(0) != e * n;
+  torch::Tensor x, h;
+  if (!packed) {
+    x = encode(obs);
+    h = gru_->forward(gru_input(x, message), h_prev);
   } else {
-    // Only alive agents are encoded and stepped: in Traffic Junction most slots
-    // are empty most of the time, and the GRU is most of the actor's cost.
-    // Empty slots get the zero state directly.
-    ObsBatch packed{obs.dense.index_select(0, rows),
-                    obs.sparse_index.index_select(0, rows),
-                    obs.sparse_weight.index_select(0, rows)};
-    torch::Tensor x = encode(packed);
+    ObsBatch packed_obs{obs.dense.index_select(0, rows),
+                        obs.sparse_index.index_select(0, rows),
+                        obs.sparse_weight.index_select(0, rows)};
+    x = encode(packed_obs);
     torch::Tensor packed_message =
         message.defined() ? message.index_select(0, rows) : message;
-    torch::Tensor h_rows = gru_->forward(gru_input(x, packed_message),
-                                         h_prev.index_select(0, rows));
-    h = torch::zeros({e * n, hidden}, h_rows.options())
-            .index_copy(0, rows, h_rows);
+    h = gru_->forward(gru_input(x, packed_message),
+                      h_prev.index_select(0, rows));
   }
+  const auto unpack = [&](const torch::Tensor& h_rows) {
+    return packed ? torch::zeros({e * n, hidden}, h_rows.options())
+                        .index_copy(0, rows, h_rows)
+                  : h_rows;
+  };
   PolicyStep out;
+  const torch::Tensor open =
+      state.open.defined() ? state.open : torch::zeros_like(alive);
+  for (size_t r = 0; r < round_comms_.size(); ++r) {
+    CommOutput comm = same_step_round(
+        static_cast<int>(r), unpack(h).reshape({e, n, hidden}), alive, open);
+    torch::Tensor c = comm.message.reshape({e * n, -1});
+    if (packed) c = c.index_select(0, rows);
+    h = gru_->forward(torch::cat({x, c}, 1), h);
+    out.comm_weights.push_back(comm.weights.at(0));
+  }
+  h = unpack(h);
   out.logits = action_head_->forward(h).reshape({e, n, -1});
   out.next.h = h.reshape({e, n, hidden});
   if (gated()) {
@@ -100,8 +125,21 @@ PolicyStep PolicyImpl::step(const ObsBatch& obs, const torch::Tensor& alive,
   }
   CommOutput comm = comm_->forward(out.next.h, alive);
   out.next.message = ablate(comm.message);
-  out.comm_weights = std::move(comm.weights);
+  out.next.open = alive;
+  for (auto& w : comm.weights) out.comm_weights.push_back(std::move(w));
   return out;
+}
+
+CommOutput PolicyImpl::same_step_round(int index, const torch::Tensor& h,
+                                       const torch::Tensor& alive,
+                                       const torch::Tensor& open) {
+  CommModule& module = *round_comms_.at(index);
+  CommOutput comm =
+      gated()
+          ? static_cast<GatedCommModule&>(module).forward_gated(h, alive, open)
+          : module.forward(h, alive);
+  comm.message = ablate(comm.message);
+  return comm;
 }
 
 void PolicyImpl::communicate(PolicyStep* out, const torch::Tensor& alive,
@@ -112,7 +150,8 @@ void PolicyImpl::communicate(PolicyStep* out, const torch::Tensor& alive,
   CommOutput comm = static_cast<GatedCommModule&>(*comm_).forward_gated(
       out->next.h, alive, open);
   out->next.message = ablate(comm.message);
-  out->comm_weights = std::move(comm.weights);
+  out->next.open = open;
+  for (auto& w : comm.weights) out->comm_weights.push_back(std::move(w));
 }
 
 torch::Tensor PolicyImpl::ablate(const torch::Tensor& message) const {
@@ -160,7 +199,9 @@ double PolicyImpl::actor_flops_per_agent(int n) const {
   const double encoder =
       image_encoder_ ? image_encoder_->flops_per_row(options_.sparse_slots)
                      : encoder_->flops_per_row(options_.sparse_slots);
-  return encoder + gru + head + comm_->flops_per_agent(n);
+  double rounds = comm_->flops_per_agent(n);
+  for (const auto& m : round_comms_) rounds += gru + m->flops_per_agent(n);
+  return encoder + gru + head + rounds;
 }
 
 double PolicyImpl::critic_flops_per_agent() const {

@@ -31,6 +31,13 @@ struct PolicyOptions {
   // IC3Net's baseline: a value head on each agent's own hidden state
   // (own_value()), used by train.algo=ic3net.
   bool own_value = false;
+  // With comm.rounds = R > 1: false (the paper's eq. 4) computes all R rounds
+  // at the end of step t from h^t, read at t + 1. True (IC3Net's comm passes):
+  // round 1 is the message of step t - 1; each later round r is computed from
+  // the GRU state after round r - 1 by its own single-round module and the GRU
+  // steps again on the same observation, so rounds 2..R hear this step's
+  // observations. Gated kinds gate those rounds with the gates of t - 1.
+  bool same_step_rounds = false;
 };
 
 // Ablation of the messages an agent reads, to measure what communication
@@ -52,13 +59,18 @@ MessageAblation parse_message_ablation(const std::string& name);
 struct PolicyState {
   torch::Tensor h;        // [E, N, H]
   torch::Tensor message;  // [E, N, C]
+  // [E, N] 0/1: the gates applied at the previous step (zero at the start;
+  // the alive mask for ungated policies), which gate same-step rounds.
+  torch::Tensor open;
 };
 
 // What one step of the policy produces.
 struct PolicyStep {
-  torch::Tensor logits;                     // [E, N, A] action logits
-  PolicyState next;                         // h^t and c^{t+1}
-  std::vector<torch::Tensor> comm_weights;  // per round [E, N, N]
+  torch::Tensor logits;  // [E, N, A] action logits
+  PolicyState next;      // h^t and c^{t+1}
+  // Per round [E, N, N]. With same_step_rounds: the R - 1 rounds heard within
+  // step t, then the one of the messages read at t + 1.
+  std::vector<torch::Tensor> comm_weights;
   // [E, N, 2] logits of the IC3Net gate (0 silent, 1 communicate); undefined
   // without a gated communication module.
   torch::Tensor gate_logits;
@@ -74,9 +86,11 @@ class PolicyImpl : public torch::nn::Module {
   // One decentralized step: h^t = GRU([enc(o^t) || c^t], h^{t-1}) for alive
   // agents (zero for inactive ones, so an agent that enters starts from a blank
   // state), action logits from h^t, and the messages sent at t aggregated into
-  // c^{t+1}. `alive` is a float 0/1 mask [E, N]. With a gated module (gated())
-  // the step also returns gate_logits but leaves next.message and
-  // comm_weights empty: the caller samples the gates and then calls
+  // c^{t+1}. With same_step_rounds the GRU then steps R - 1 more times on
+  // the same observation, each with the messages of the state before it.
+  // `alive` is a float 0/1 mask [E, N]. With a gated module (gated()) the step
+  // also returns gate_logits but leaves next.message empty (and comm_weights
+  // without the last round): the caller samples the gates and then calls
   // communicate().
   PolicyStep step(const ObsBatch& obs, const torch::Tensor& alive,
                   const PolicyState& state);
@@ -88,9 +102,10 @@ class PolicyImpl : public torch::nn::Module {
   // True when the communication module is IC3Net-gated (models/gated_comm.h).
   bool gated() const { return !gate_head_.is_empty(); }
 
-  // Gated modules: fills out->next.message and out->comm_weights with the
-  // messages of step t sent only by the agents whose gate is `open` ([E, N]
-  // float 0/1, chosen from out->gate_logits); `alive` as in step().
+  // Gated modules: fills out->next.message (and appends to out->comm_weights)
+  // with the messages of step t sent only by the agents whose gate is `open`
+  // ([E, N] float 0/1, chosen from out->gate_logits), and keeps `open` in
+  // out->next.open; `alive` as in step().
   void communicate(PolicyStep* out, const torch::Tensor& alive,
                    const torch::Tensor& open);
 
@@ -120,6 +135,12 @@ class PolicyImpl : public torch::nn::Module {
   // The aggregated messages [E, N, C] after the configured ablation.
   torch::Tensor ablate(const torch::Tensor& message) const;
 
+  // Same-step round r >= 2 (index r - 2) on hidden states h [E, N, H]: the
+  // ablated message and its weights, gated by `open` for gated kinds.
+  CommOutput same_step_round(int index, const torch::Tensor& h,
+                             const torch::Tensor& alive,
+                             const torch::Tensor& open);
+
   PolicyOptions options_;
   MessageAblation ablation_ = MessageAblation::kNone;
   SparseEncoder encoder_{nullptr};
@@ -133,6 +154,8 @@ class PolicyImpl : public torch::nn::Module {
   // without them initialise exactly as before.
   torch::nn::Linear gate_head_{nullptr};
   torch::nn::Linear own_value_head_{nullptr};
+  // Same-step rounds 2..R, one single-round module each.
+  std::vector<std::shared_ptr<CommModule>> round_comms_;
 };
 TORCH_MODULE(Policy);
 

@@ -32,6 +32,15 @@ std::vector<ParamDef> main_defs() {
        "message value size d_v (mean, tarmac)", 1, 4096},
       {"model.rounds", T::kInt, "1", "TarMAC communication rounds per step", 1,
        16},
+      {"model.round_timing",
+       T::kString,
+       "next_step",
+       "model.rounds > 1: all rounds of step t read at t + 1 (next_step, the "
+       "paper's eq. 4) or rounds 2..R heard within step t, the GRU stepping "
+       "again on the same observation (same_step, IC3Net's comm passes)",
+       0,
+       0,
+       {"next_step", "same_step"}},
       {"model.critic_hidden", T::kInt, "128", "centralized critic hidden size",
        1, 4096},
       {"model.gate",
@@ -275,6 +284,7 @@ PolicyOptions Config::policy_options(const EnvSpec& spec) const {
   o.comm.key_dim = get_int("model.key_dim");
   o.comm.value_dim = get_int("model.value_dim");
   o.comm.rounds = get_int("model.rounds");
+  o.same_step_rounds = get_string("model.round_timing") == "same_step";
   o.comm.gate_blocks_receiving = get_string("model.gate") == "both";
   o.own_value = get_string("train.algo") == "ic3net";
   const std::string image = get_string("model.image");

@@ -60,6 +60,7 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env,
               .clone();
       state.h = state.h * keep;
       state.message = state.message * keep;
+      state.open = state.open * keep.squeeze(2);
     }
     PolicyStep out = policy->step(observation_tensors(env), alive_t, state);
     torch::Tensor log_p = torch::log_softmax(out.logits, 2);

@@ -136,6 +136,13 @@ void Trainer::check_split(const Config& config, int world_size) {
         "train.gate_warmup: only the gated model.comm kinds (ic3net, "
         "ic3net_tarmac) have gates to hold open; leave it at 0");
   }
+  if (config.get_string("model.round_timing") == "same_step" &&
+      config.get_int("model.rounds") > 1 &&
+      config.get_string("model.comm") == "none") {
+    throw InputError(
+        "model.round_timing: same_step rounds need a communicating model.comm "
+        "(model.comm is none)");
+  }
   if (config.get_bool("train.team_reward")) {
     if (config.get_string("train.algo") == "ic3net") {
       throw InputError(
