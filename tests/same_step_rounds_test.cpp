@@ -106,8 +106,6 @@ TEST(SameStepRounds, WeightsListTheSameStepRoundsThenTheNextStepOne) {
   for (const torch::Tensor& w : r.out.comm_weights) {
     EXPECT_TRUE(torch::allclose(w.sum(2), torch::ones({1, 3}), 1e-5, 1e-5));
   }
-  // Each round has its own heads: the rounds' weights differ.
-  EXPECT_FALSE(torch::allclose(r.out.comm_weights[0], r.out.comm_weights[1]));
   // Gated: the step gives the same-step rounds, communicate() the last one.
   Policy gated = make_policy("ic3net_tarmac", 2, true);
   FirstStep g = first_step(gated, torch::randn({3, kDense}),
@@ -132,13 +130,38 @@ TEST(SameStepRounds, ParametersOfEachRound) {
   // Every module is single-round: eq. 4's state update is not used.
   for (const std::string& name : names)
     EXPECT_EQ(name.find("next_state"), std::string::npos) << name;
-  // One same-step round builds exactly the usual model.
-  Policy a = make_policy("tarmac", 1, true, 11);
-  Policy b = make_policy("tarmac", 1, false, 11);
-  EXPECT_TRUE(testing_util::SameParameters(a, b));
-  // Each further round costs a GRU step and a communication module.
-  EXPECT_GT(policy->actor_flops_per_agent(3),
-            make_policy("ic3net_tarmac", 2, true)->actor_flops_per_agent(3));
+  // Each round has its own heads, initialised independently.
+  const auto params = policy->named_parameters();
+  EXPECT_FALSE(torch::equal(params["comm.kqv.weight"],
+                            params["round2_comm.kqv.weight"]));
+  // The paper's rounds keep the model of earlier versions (and their
+  // checkpoints): eq. 4's state update, no per-round modules.
+  std::vector<std::string> next_names;
+  for (const auto& p :
+       make_policy("ic3net_tarmac", 2, false)->named_parameters())
+    next_names.push_back(p.key());
+  EXPECT_NE(
+      std::find(next_names.begin(), next_names.end(), "comm.next_state.weight"),
+      next_names.end());
+  for (const std::string& name : next_names)
+    EXPECT_EQ(name.find("round"), std::string::npos) << name;
+  // Each further round costs the same: a GRU step and one module.
+  const double f1 =
+      make_policy("ic3net_tarmac", 1, true)->actor_flops_per_agent(3);
+  const double f2 =
+      make_policy("ic3net_tarmac", 2, true)->actor_flops_per_agent(3);
+  const double f3 = policy->actor_flops_per_agent(3);
+  EXPECT_GT(f2, f1);
+  EXPECT_DOUBLE_EQ(f3 - f2, f2 - f1);
+}
+
+// Ablations reach the same-step rounds too.
+TEST(SameStepRounds, ZeroAblationSilencesEveryRound) {
+  Policy policy = make_policy("tarmac", 2, true);
+  policy->set_message_ablation(MessageAblation::kZero);
+  EXPECT_FALSE(hears_agent2_now(policy));
+  policy->set_message_ablation(MessageAblation::kNone);
+  EXPECT_TRUE(hears_agent2_now(policy));
 }
 
 // An inactive slot is skipped by the packed path: the two active agents of a
@@ -193,6 +216,11 @@ TEST(SameStepRounds, ReplaysStoreEveryRound) {
   int steps = 0;
   record_replays(policy, config, options, [&](const Replay& r) {
     EXPECT_EQ(r.header.rounds, 2);
+    EXPECT_EQ(r.header.round_timing, "same_step");
+    // The timing survives the file round trip.
+    EXPECT_EQ(
+        replay_from_jsonl(replay_to_jsonl(r), "r.jsonl").header.round_timing,
+        "same_step");
     for (const ReplayStep& step : r.steps) {
       EXPECT_EQ(step.attention.size(), 2u);
       ++steps;

@@ -92,10 +92,13 @@ void Interpretation::add(const Replay& replay, const std::string& origin) {
     }
   } else if (h.env_name != header_.env_name || h.rows != header_.rows ||
              h.cols != header_.cols || h.scene != header_.scene ||
-             h.rounds != header_.rounds) {
-    throw InputError(origin +
-                     ": its environment map or communication rounds differ "
-                     "from the first replay's; analyse one setting at a time");
+             h.rounds != header_.rounds ||
+             h.round_timing != header_.round_timing) {
+    throw InputError(
+        origin +
+        ": its environment map or communication rounds (or their timing) "
+        "differ "
+        "from the first replay's; analyse one setting at a time");
   }
   std::vector<int> active, attended;
   for (const ReplayStep& step : replay.steps) {

@@ -33,6 +33,8 @@ ordered_json common(const Interpretation& data, const std::string& name,
   j["env"] = h.env_name;
   j["env_params"] = h.env_params;
   j["model"] = {{"comm", h.comm}, {"rounds", h.rounds}};
+  if (h.round_timing != "next_step")
+    j["model"]["round_timing"] = h.round_timing;
   j["checkpoint"] = h.checkpoint;
   j["seed"] = h.seed;
   j["greedy"] = h.greedy;

@@ -37,6 +37,8 @@ ordered_json header_json(const ReplayHeader& h) {
   j["actions"] = h.action_names;
   j["scene"] = h.scene;
   j["model"] = {{"comm", h.comm}, {"rounds", h.rounds}};
+  if (h.round_timing != "next_step")
+    j["model"]["round_timing"] = h.round_timing;
   j["checkpoint"] = h.checkpoint;
   j["seed"] = h.seed;
   j["episode"] = h.episode;
@@ -130,6 +132,8 @@ ReplayHeader parse_header(const Json& j) {
   h.scene = j.at("scene");
   h.comm = j.at("model").at("comm").get<std::string>();
   h.rounds = j.at("model").at("rounds").get<int>();
+  h.round_timing =
+      j.at("model").value("round_timing", std::string("next_step"));
   h.checkpoint = j.at("checkpoint").get<std::string>();
   h.seed = j.at("seed").get<uint64_t>();
   h.episode = j.at("episode").get<int>();

@@ -37,6 +37,9 @@ struct ReplayHeader {
   nlohmann::json scene;  // environment-specific map data for drawing
   std::string comm;      // none | mean | commnet | tarmac
   int rounds = 0;        // communication rounds (weights matrices per step)
+  // next_step or same_step (models/policy.h, PolicyOptions::same_step_rounds):
+  // with same_step the first rounds - 1 matrices are heard within the step.
+  std::string round_timing = "next_step";
   std::string checkpoint;
   uint64_t seed = 0;  // evaluation seed
   int episode = 0;    // evaluation episode index under `seed`

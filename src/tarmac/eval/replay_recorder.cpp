@@ -40,7 +40,8 @@ class BatchRecorder {
     std::vector<torch::Tensor> weights;
     for (const auto& w : out.comm_weights) weights.push_back(w.contiguous());
     // IC3Net gate: the probability of speaking; the sampled gate shows in
-    // the weights (a silent sender's column is zero).
+    // the last matrix of weights (a silent sender's column is zero; same-step
+    // rounds before it are gated by the previous step's gates).
     const torch::Tensor gate_probs =
         out.gate_logits.defined()
             ? torch::softmax(out.gate_logits, 2).contiguous()
@@ -146,6 +147,7 @@ ReplayHeader make_header(const BatchedEnv& env, const ReplayEnvAdapter& adapter,
   h.scene = adapter.scene(env);
   h.comm = policy.comm.kind;
   h.rounds = comm_weight_rounds(policy);
+  if (policy.same_step_rounds && h.rounds > 1) h.round_timing = "same_step";
   h.checkpoint = options.checkpoint;
   h.seed = options.seed;
   h.greedy = options.greedy;

@@ -44,7 +44,7 @@ PolicyImpl::PolicyImpl(const PolicyOptions& options) : options_(options) {
     own_value_head_ =
         register_module("own_value_head", torch::nn::Linear(hidden, 1));
   }
-  if (options.same_step_rounds) {
+  if (options.same_step_rounds && comm_->message_dim() > 0) {
     for (int r = 2; r <= options.comm.rounds; ++r) {
       round_comms_.push_back(register_module(
           "round" + std::to_string(r) + "_comm", make_comm(first_round)));
