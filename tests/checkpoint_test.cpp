@@ -271,16 +271,28 @@ TEST_F(CheckpointTest, MissingOptimizerStateIsInputError) {
   EXPECT_TRUE(load_is_input_error(path_, config_, /*with_optimizer=*/true));
 }
 
-// load_checkpoint does not compare shapes: torch's InputArchive::read replaces
-// each parameter with the stored tensor (Tensor::set_), so a checkpoint from a
-// hidden-16 model loads into a hidden-24 policy without error and fails later
-// inside the GRU with a c10::Error. See the report
-// (src/tarmac/train/checkpoint.cpp, load_checkpoint). Enable once shapes are
-// checked.
+// torch's InputArchive::read replaces each parameter with the stored tensor
+// whatever its shape; load_checkpoint compares the shapes itself.
 TEST_F(CheckpointTest, DifferentHiddenSizeIsInputError) {
   save_without_optimizer();
   EXPECT_TRUE(load_is_input_error(path_, TinyConfig({"model.hidden=24"}),
                                   /*with_optimizer=*/false));
+}
+
+// A checkpoint with modules the config's model lacks (same-step rounds of a
+// CommNet model, loaded with the paper's round timing) is refused by name.
+TEST_F(CheckpointTest, ExtraModulesAreInputError) {
+  const Config same = TinyConfig(
+      {"model.comm=commnet", "model.rounds=2", "model.round_timing=same_step"});
+  Policy policy = make_policy(same, 1);
+  save_checkpoint(path_, policy, nullptr, meta_for(same));
+  Policy next =
+      make_policy(TinyConfig({"model.comm=commnet", "model.rounds=2"}), 2);
+  EXPECT_TRUE(ThrowsInputError([&] { load_checkpoint(path_, next, nullptr); },
+                               "round2_comm"));
+  Policy again = make_policy(same, 2);
+  load_checkpoint(path_, again, nullptr);  // accepted
+  EXPECT_TRUE(testing_util::SameParameters(policy, again));
 }
 
 }  // namespace

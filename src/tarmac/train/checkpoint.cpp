@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "tarmac/util/params.h"
@@ -100,6 +101,19 @@ void load_state(torch::serialize::InputArchive& archive,
   try {
     torch::serialize::InputArchive model;
     archive.read("model", model);
+    // torch's load also ignores stored modules the model lacks, so a
+    // checkpoint of a larger model would load silently.
+    std::set<std::string> known;
+    for (const auto& c : policy->named_children()) known.insert(c.key());
+    for (const auto& p : policy->named_parameters(false)) known.insert(p.key());
+    for (const auto& b : policy->named_buffers(false)) known.insert(b.key());
+    for (const std::string& key : model.keys()) {
+      if (known.count(key) == 0) {
+        throw InputError("checkpoint '" + path +
+                         "' does not match the model of its config: it has '" +
+                         key + "', which that model lacks");
+      }
+    }
     // torch's load replaces tensors whatever their shape, so check shapes
     // ourselves.
     std::vector<std::pair<std::string, std::vector<int64_t>>> expected;
