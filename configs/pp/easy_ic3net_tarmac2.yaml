@@ -19,7 +19,8 @@ model:
   comm: ic3net_tarmac
   rounds: 2
   # Round 2 hears this step's observations, as IC3Net's comm passes (docs/predator_prey.md, "When
-  # the rounds are heard"); next_step is the paper's eq. 4, used by the runs before 2026-12-18.
+  # the rounds are heard"): 9.17 and 9.35 steps on seeds 1-2 against 10.67-13.55 with next_step (the
+  # paper's eq. 4, used by the runs before 2026-12-18); seed 3 collapsed (results/predator_prey.md).
   round_timing: same_step
   hidden: 128
   key_dim: 16

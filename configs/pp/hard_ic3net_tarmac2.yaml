@@ -18,9 +18,10 @@ env:
 model:
   comm: ic3net_tarmac
   rounds: 2
-  # Round 2 hears this step's observations, as IC3Net's comm passes (docs/predator_prey.md, "When
-  # the rounds are heard"); next_step is the paper's eq. 4, used by the runs before 2026-12-18.
-  round_timing: same_step
+  # The paper's eq. 4: both rounds read at the next step. same_step (IC3Net's comm passes) measured
+  # worse on medium: 27.42 +- 0.76 against 24.14 +- 1.83 steps over 3 seeds at 1500 updates; on
+  # hard seed 1 76.18 against 75.23 (results/predator_prey.md, "Same-step rounds").
+  round_timing: next_step
   hidden: 128
   key_dim: 16
   value_dim: 32
