@@ -197,6 +197,26 @@ TEST(Cli, ResumeRejectsConfigAndOverrides) {
   EXPECT_TRUE(Contains(r.err, "--resume"));
 }
 
+// `--resume train.updates=N` extends a run; any other override is refused.
+TEST(Cli, ResumeAcceptsOnlyTrainUpdates) {
+  ScratchDir scratch;
+  const std::string dir = scratch.Sub("run");
+  train_tiny(dir, scratch);
+  const std::string resume = "train --out " + ShellQuote(dir) + " --resume ";
+  CommandResult r = RunCli(resume + "model.comm=none --quiet", scratch);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err,
+                       "drop the override 'model.comm=none' (only "
+                       "train.updates=N may be given"));
+  r = RunCli(resume + "train.updates=zero --quiet", scratch);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "train.updates")) << r.err;
+  r = RunCli(resume + "train.updates=8 --quiet", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(ReadFile(dir + "/metrics.csv"), "\n8,"));
+  EXPECT_TRUE(fs::exists(dir + "/final_eval.update6.json"));
+}
+
 TEST(Cli, InfoPrintsBlas) {
   ScratchDir scratch;
   const CommandResult r = RunCli("info", scratch);

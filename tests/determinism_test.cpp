@@ -332,11 +332,94 @@ TEST(Determinism, ResumingACompletedRunChangesNothing) {
   EXPECT_EQ(ReadFile(a + "/final_eval.json"), eval);
 }
 
+// Resumes the run in `dir` with train.updates changed to `updates`.
+void resume_with_updates(const std::string& dir, int64_t updates) {
+  RunOptions options;
+  options.resume = true;
+  options.progress = false;
+  options.resume_updates = updates;
+  Trainer trainer(Config(), dir, options);
+  ASSERT_TRUE(trainer.run());
+}
+
+// A finished run extended to more updates ends exactly like a run configured
+// with that many from the start, and the finished run's model and evaluation
+// are kept under the update they belong to.
+TEST(Determinism, ExtendedRunMatchesALongerRun) {
+  ScratchDir dir;
+  const Config config = TinyConfig({"eval.episodes=10"});
+  Config longer = config;
+  longer.set("train.updates", "10");
+  train(longer, dir.Sub("a"));
+  const std::string b = dir.Sub("b");
+  train(config, b);  // 6 updates
+  const std::string first_eval = ReadFile(b + "/final_eval.json");
+  const std::string first_ckpt = ReadFile(b + "/checkpoint.pt");
+
+  resume_with_updates(b, 10);
+  expect_same_run(dir.Sub("a"), b);
+  EXPECT_EQ(ReadFile(b + "/final_eval.update6.json"), first_eval);
+  EXPECT_EQ(ReadFile(b + "/checkpoint.update6.pt"), first_ckpt);
+  EXPECT_EQ(checkpoint_config(b + "/checkpoint.pt").get_int("train.updates"),
+            10);
+  EXPECT_EQ(Config::load(b + "/config.yaml").get_int("train.updates"), 10);
+
+  // A fresh run in the directory removes what the extension kept.
+  train(config, b);
+  EXPECT_FALSE(fs::exists(b + "/final_eval.update6.json"));
+  EXPECT_FALSE(fs::exists(b + "/checkpoint.update6.pt"));
+}
+
+// A run whose length is no multiple of the log interval ends on a short
+// metrics row; extended, it still reaches the weights and evaluation of a run
+// configured with the longer length.
+TEST(Determinism, ExtendedRunOfOddLengthReachesTheSameWeights) {
+  ScratchDir dir;
+  train(TinyConfig({"eval.episodes=10", "train.updates=9"}), dir.Sub("a"));
+  const std::string b = dir.Sub("b");
+  train(TinyConfig({"eval.episodes=10", "train.updates=5"}), b);
+  resume_with_updates(b, 9);
+  EXPECT_TRUE(same_parameters(dir.Sub("a"), b));
+  EXPECT_EQ(ReadFile(dir.Sub("a") + "/final_eval.json"),
+            ReadFile(b + "/final_eval.json"));
+  EXPECT_TRUE(fs::exists(b + "/checkpoint.update5.pt"));
+}
+
+// Refused extensions name the reason and leave the run as it was.
+TEST(Determinism, ExtensionIsRefusedWhenItWouldChangeThePast) {
+  ScratchDir dir;
+  const std::string run = dir.Sub("run");
+  train(TinyConfig({"eval.episodes=10", "train.lr_final=0.0001"}), run);
+  const std::string eval = ReadFile(run + "/final_eval.json");
+  const std::string config_text = ReadFile(run + "/config.yaml");
+  EXPECT_TRUE(testing_util::ThrowsInputError(
+      [&] { resume_with_updates(run, 10); },
+      "train.lr_final is set, so its linear schedule is spread over "
+      "train.updates"));
+  const std::string entropy = dir.Sub("entropy");
+  train(TinyConfig({"eval.episodes=10", "train.entropy_coef_final=0"}),
+        entropy);
+  EXPECT_TRUE(
+      testing_util::ThrowsInputError([&] { resume_with_updates(entropy, 10); },
+                                     "train.entropy_coef_final is set"));
+  const std::string plain = dir.Sub("plain");
+  train(TinyConfig({"eval.episodes=10"}), plain);
+  EXPECT_TRUE(testing_util::ThrowsInputError(
+      [&] { resume_with_updates(plain, 4); },
+      "train.updates=4 is before update 6, which the checkpoint has already "
+      "reached; give at least 6"));
+  EXPECT_EQ(ReadFile(run + "/final_eval.json"), eval);
+  EXPECT_EQ(ReadFile(run + "/config.yaml"), config_text);
+  for (const std::string& d : {run, entropy, plain}) {
+    EXPECT_FALSE(fs::exists(d + "/final_eval.update6.json"));
+    EXPECT_FALSE(fs::exists(d + "/checkpoint.update6.pt"));
+  }
+}
+
 // A new (non-resumed) run in the directory of an earlier one must not leave
 // that run's checkpoint and final evaluation behind: a later --resume would
 // continue the old run under the new run's metrics, and final_eval.json would
-// describe the old run. The Trainer constructor does not remove them
-// (src/tarmac/train/trainer.cpp); see the report. Enable once it does.
+// describe the old run.
 TEST(Determinism, FreshRunReplacesPreviousRun) {
   ScratchDir dir;
   const std::string run = dir.Sub("run");

@@ -3,12 +3,16 @@
 // of the batch is refused; a killed or hung rank makes the others stop within
 // the timeout naming it, and the run resumes with another world size exactly
 // where an uninterrupted run would be; two ranks in separate network
-// namespaces (two "hosts" joined by a veth pair) train like one process.
+// namespaces (two "hosts" joined by a veth pair) train like one process; the
+// master port is chosen where no other run's sockets can take it.
 #include "tarmac/train/distributed.h"
 
+#include <arpa/inet.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -249,6 +253,42 @@ TEST(Distributed, BadSplitIsRefusedByEveryRank) {
                                   "of the world size (2)"));
   }
   EXPECT_FALSE(fs::exists(dir));
+}
+
+// The master port is chosen below the ephemeral range, where the sockets the
+// kernel numbers itself (other runs' Gloo listeners and connections) cannot
+// take it between the choice and rank 0's bind.
+TEST(Distributed, FreePortIsBelowTheEphemeralRangeAndBindable) {
+  const auto [first, last] = ephemeral_port_range();
+  ASSERT_LE(first, last);
+  for (int i = 0; i < 20; ++i) {
+    const int port = free_local_port();
+    if (first > 10000) {
+      EXPECT_GE(port, 10000);
+      EXPECT_LT(port, first);
+    }
+    const int fd = socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(fd, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    address.sin_port = htons(static_cast<uint16_t>(port));
+    EXPECT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)),
+              0)
+        << "port " << port;
+    close(fd);
+  }
+}
+
+TEST(Distributed, EphemeralRangeIsReadOrDefaults) {
+  ScratchDir scratch;
+  const std::string path = scratch.Sub("range");
+  std::ofstream(path) << "20000\t30000\n";
+  EXPECT_EQ(ephemeral_port_range(path), std::make_pair(20000, 30000));
+  std::ofstream(path) << "30000 20000\n";  // reversed: malformed
+  EXPECT_EQ(ephemeral_port_range(path), std::make_pair(32768, 60999));
+  EXPECT_EQ(ephemeral_port_range(scratch.Sub("missing")),
+            std::make_pair(32768, 60999));
 }
 
 TEST(Distributed, CollectivesConcatenateInRankOrder) {

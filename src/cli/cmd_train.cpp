@@ -39,7 +39,8 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("overrides", *overrides,
                   "key=value overrides, e.g. model.comm=none");
   cmd->add_flag("--resume", *resume,
-                "continue the run in --out from its last checkpoint");
+                "continue the run in --out from its last checkpoint (with "
+                "train.updates=N: extend it to N updates)");
   cmd->add_flag("--quiet", *quiet, "no progress output");
   cmd->add_flag("--force", *force, "replace a previous run in --out");
   cmd->add_option("--threads", *threads,
@@ -65,12 +66,36 @@ void add_train_command(CLI::App& app) {
     const bool root = dist->rank == 0;
     const std::string ckpt = *out + "/checkpoint.pt";
     Config config;
+    int64_t resume_updates = 0;
     if (*resume) {
-      if (!config_path->empty() || !overrides->empty()) {
+      // The one key a resumed run may change: train.updates, to extend it.
+      const std::string updates_key = "train.updates=";
+      const bool only_updates = overrides->size() == 1 &&
+                                overrides->front().rfind(updates_key, 0) == 0;
+      if (!config_path->empty()) {
         throw InputError(
-            "--resume takes the config stored in the checkpoint; drop --config "
-            "and "
-            "overrides");
+            "--resume takes the config stored in the checkpoint; drop "
+            "--config");
+      }
+      if (!overrides->empty() && !only_updates) {
+        std::string rejected = overrides->back();  // a repeated key
+        for (const auto& o : *overrides) {
+          if (o.rfind(updates_key, 0) != 0) {
+            rejected = o;
+            break;
+          }
+        }
+        throw InputError(
+            "--resume takes the config stored in the checkpoint; "
+            "drop the override '" +
+            rejected +
+            "' (only train.updates=N may be given, to extend "
+            "the run)");
+      }
+      if (only_updates) {
+        // Parsed and range-checked like any override of the key.
+        resume_updates = Config::from_yaml("", "--resume", *overrides)
+                             .get_int("train.updates");
       }
       // Ranks other than 0 need no checkpoint, but check the split against
       // one when it is there, so that all ranks refuse a bad split at once.
@@ -101,6 +126,7 @@ void add_train_command(CLI::App& app) {
     std::signal(SIGTERM, on_signal);
     RunOptions options;
     options.resume = *resume;
+    options.resume_updates = resume_updates;
     options.progress = !*quiet;
     options.threads = *threads;
     options.comm = std::make_shared<Communicator>(*dist);

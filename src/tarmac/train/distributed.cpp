@@ -7,9 +7,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <random>
 #include <torch/csrc/distributed/c10d/PrefixStore.hpp>
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
@@ -232,19 +235,66 @@ void Communicator::finish() {
   if (group_ != nullptr) group_->monitor->mark_done();
 }
 
+std::pair<int, int> ephemeral_port_range(const std::string& path) {
+  std::ifstream in(path);
+  int first = 0, last = 0;
+  if (in >> first >> last && 0 < first && first <= last && last <= 65535)
+    return {first, last};
+  return {32768, 60999};
+}
+
 int free_local_port() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t length = sizeof(address);
-  int port = -1;
-  if (fd >= 0 &&
-      bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0 &&
-      getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) == 0) {
-    port = ntohs(address.sin_port);
+  // Binds `port` (0: the kernel picks) on 127.0.0.1 and returns the port
+  // bound, or -1.
+  auto bind_loopback = [](int port) {
+    const int fd = socket(AF_INET, SOCK_STREAM, 0);
+    if (fd < 0) return -1;
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    address.sin_port = htons(static_cast<uint16_t>(port));
+    socklen_t length = sizeof(address);
+    int bound = -1;
+    if (bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0 &&
+        getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) == 0) {
+      bound = ntohs(address.sin_port);
+    }
+    close(fd);
+    return bound;
+  };
+  // True when `port` is free on every address of both families (c10d's store
+  // may listen on all of them); without IPv6 only 127.0.0.1 is checked.
+  auto free_everywhere = [&](int port) {
+    if (bind_loopback(port) != port) return false;
+    const int fd = socket(AF_INET6, SOCK_STREAM, 0);
+    if (fd < 0) return true;
+    const int dual_stack = 0;
+    setsockopt(fd, IPPROTO_IPV6, IPV6_V6ONLY, &dual_stack, sizeof(dual_stack));
+    sockaddr_in6 address{};
+    address.sin6_family = AF_INET6;
+    address.sin6_addr = in6addr_any;
+    address.sin6_port = htons(static_cast<uint16_t>(port));
+    // Any other failure than a taken port means this machine has no IPv6.
+    const bool ok =
+        bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0 ||
+        errno != EADDRINUSE;
+    close(fd);
+    return ok;
+  };
+  // Below the ephemeral range and above the well-known services. A random
+  // start keeps processes that pick at the same moment apart; this choice is
+  // no part of any result.
+  constexpr int kLowest = 10000;
+  const int highest = ephemeral_port_range().first - 1;
+  if (highest >= kLowest) {
+    const int span = highest - kLowest + 1;
+    const int start = static_cast<int>(std::random_device()() % span);
+    for (int i = 0; i < std::min(span, 200); ++i) {
+      const int port = kLowest + (start + i) % span;
+      if (free_everywhere(port)) return port;
+    }
   }
-  if (fd >= 0) close(fd);
+  const int port = bind_loopback(0);
   if (port <= 0) throw std::runtime_error("no free TCP port on 127.0.0.1");
   return port;
 }

@@ -13,6 +13,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace tarmac {
 
@@ -80,8 +81,17 @@ class Communicator {
   int64_t collectives_ = 0;
 };
 
-// A TCP port on 127.0.0.1 that nothing listens on right now.
+// A TCP port on 127.0.0.1 that nothing is bound to right now, chosen at random
+// below the kernel's ephemeral range (/proc/sys/net/ipv4/ip_local_port_range),
+// so that no socket the kernel numbers itself (outgoing connections, Gloo's
+// listeners) can take it before the store binds it. Falls back to a port the
+// kernel picks when no such port is free.
 int free_local_port();
+
+// The kernel's ephemeral port range [first, last] as read from `path`;
+// {32768, 60999} (Linux's default) when the file is missing or malformed.
+std::pair<int, int> ephemeral_port_range(
+    const std::string& path = "/proc/sys/net/ipv4/ip_local_port_range");
 
 }  // namespace tarmac
 

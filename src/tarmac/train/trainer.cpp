@@ -99,7 +99,8 @@ Trainer::Trainer(const Config& config, const std::string& out_dir,
       out_dir_(out_dir),
       progress_(options.progress),
       comm_(options.comm ? options.comm : std::make_shared<Communicator>()),
-      resume_(options.resume) {
+      resume_(options.resume),
+      resume_updates_(options.resume_updates) {
   // Parallelism comes only from running shards side by side; every tensor op is
   // single-threaded, because a multi-threaded BLAS changes floating-point
   // results with the thread count.
@@ -203,12 +204,17 @@ std::string Trainer::start_root(int threads) {
     meta = read_checkpoint_meta(ckpt);
     config_ = Config::from_yaml(meta.config_yaml, ckpt);
   }
+  const int64_t old_updates = config_.get_int("train.updates");
+  if (resume_ && resume_updates_ > 0) check_updates_change(meta.update);
   if (threads > 0) config_.set("train.threads", std::to_string(threads));
   build();
   if (resume_) {
     load_checkpoint(ckpt, policy_, optimizer_.get());
     start_update_ = meta.update;
     env_steps_ = meta.env_steps;
+    // Files change only once the checkpoint has loaded.
+    if (config_.get_int("train.updates") != old_updates)
+      record_updates_change(old_updates);
   } else {
     std::filesystem::create_directories(out_dir_);
     // A fresh run replaces a previous one: a stale checkpoint could otherwise
@@ -217,6 +223,18 @@ std::string Trainer::start_root(int threads) {
     for (const char* stale :
          {"checkpoint.pt", "checkpoint.pt.tmp", "final_eval.json"}) {
       std::filesystem::remove(out_dir_ + "/" + stale);
+    }
+    // The ends of an extended run that the old run left (change_updates()).
+    for (const auto& entry : std::filesystem::directory_iterator(out_dir_)) {
+      const std::string name = entry.path().filename().string();
+      auto ends_with = [&](const std::string& tail) {
+        return name.size() >= tail.size() &&
+               name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+      };
+      if ((name.rfind("checkpoint.update", 0) == 0 && ends_with(".pt")) ||
+          (name.rfind("final_eval.update", 0) == 0 && ends_with(".json"))) {
+        std::filesystem::remove(entry.path());
+      }
     }
     write_file(out_dir_ + "/config.yaml", config_.to_yaml());
   }
@@ -227,6 +245,57 @@ std::string Trainer::start_root(int threads) {
   meta.env_steps = env_steps_;
   meta.config_yaml = config_.to_yaml();
   return checkpoint_bytes(policy_, optimizer_.get(), meta);
+}
+
+void Trainer::check_updates_change(int64_t at_update) {
+  if (resume_updates_ == config_.get_int("train.updates")) return;
+  for (const char* key : {"train.lr_final", "train.entropy_coef_final"}) {
+    if (config_.get_double(key) != -1) {
+      throw InputError(std::string(key) +
+                       " is set, so its linear schedule is spread over "
+                       "train.updates; this run cannot change its number of "
+                       "updates (start a new run instead)");
+    }
+  }
+  if (resume_updates_ < at_update) {
+    throw InputError("train.updates=" + std::to_string(resume_updates_) +
+                     " is before update " + std::to_string(at_update) +
+                     ", which the checkpoint has already reached; give at "
+                     "least " +
+                     std::to_string(at_update));
+  }
+  config_.set("train.updates", std::to_string(resume_updates_));
+}
+
+void Trainer::record_updates_change(int64_t old_updates) {
+  namespace fs = std::filesystem;
+  const std::string prefix = out_dir_ + "/";
+  if (start_update_ == old_updates) {
+    // A finished run: its evaluated model and its evaluation stay available.
+    const std::string tag = ".update" + std::to_string(old_updates);
+    const std::string kept = prefix + "checkpoint" + tag + ".pt";
+    fs::copy_file(prefix + "checkpoint.pt", kept + ".tmp",
+                  fs::copy_options::overwrite_existing);
+    fs::rename(kept + ".tmp", kept);
+    if (fs::exists(prefix + "final_eval.json"))
+      fs::rename(prefix + "final_eval.json",
+                 prefix + "final_eval" + tag + ".json");
+    const int64_t log_every = config_.get_int("train.log_interval");
+    if (progress_ && old_updates % log_every != 0) {
+      std::fprintf(stderr,
+                   "[train] note: the metrics row of update %lld covers %lld "
+                   "updates, not train.log_interval (%lld); a run configured "
+                   "with %lld updates from the start has no row there (the "
+                   "weights are the same)\n",
+                   static_cast<long long>(old_updates),
+                   static_cast<long long>(old_updates % log_every),
+                   static_cast<long long>(log_every),
+                   static_cast<long long>(resume_updates_));
+    }
+  }
+  write_file(prefix + "config.yaml", config_.to_yaml());
+  // The checkpoint carries the config; a later plain --resume must see N.
+  save(start_update_);
 }
 
 void Trainer::start_peer(const std::string& state, const Config& own,

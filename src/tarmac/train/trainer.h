@@ -46,6 +46,14 @@ struct RunOptions {
   // Continue from out_dir/checkpoint.pt and the config stored in it (only rank
   // 0 reads it; the other ranks receive everything from rank 0).
   bool resume = false;
+  // With `resume`: the run's train.updates becomes this (0: unchanged), to
+  // extend a finished run or change where an unfinished one stops. Refused
+  // when a linear schedule (train.lr_final, train.entropy_coef_final) depends
+  // on train.updates; otherwise the run continues exactly like one configured
+  // with this many updates from the start. A finished run's final_eval.json
+  // and checkpoint.pt are kept as final_eval.update<K>.json and
+  // checkpoint.update<K>.pt.
+  int64_t resume_updates = 0;
   bool progress = true;  // a line per log interval on stderr (rank 0 only)
   int threads = 0;       // shard workers of this process; 0: train.threads
   std::shared_ptr<Communicator> comm;  // the ranks; null: this process alone
@@ -115,6 +123,14 @@ class Trainer {
   // Other ranks: takes config, position and weights from rank 0's `state`;
   // `own` is this rank's config, compared with rank 0's unless resuming.
   void start_peer(const std::string& state, const Config& own, int threads);
+  // Sets train.updates in config_ to resume_updates_ for a run resumed at
+  // `at_update` (see RunOptions::resume_updates); throws InputError, before any
+  // file is touched, when that is refused.
+  void check_updates_change(int64_t at_update);
+  // Once the checkpoint has loaded: keeps a finished run's checkpoint and
+  // evaluation under its old length `old_updates`, and rewrites config.yaml
+  // and checkpoint.pt with the new train.updates.
+  void record_updates_change(int64_t old_updates);
 
   // A fixed slice of the batch: its environments, and what its rollout left for
   // the backward pass.
@@ -147,6 +163,7 @@ class Trainer {
   int64_t start_update_ = 0;
   int64_t env_steps_ = 0;
   bool resume_ = false;
+  int64_t resume_updates_ = 0;  // RunOptions::resume_updates
 };
 
 }  // namespace tarmac
