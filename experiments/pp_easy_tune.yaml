@@ -9,7 +9,11 @@
 # Everything else as the easy row of experiments/pp_same_step.yaml (5000 updates, warm-up 2500),
 # so the seeds compare one to one. Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_easy_tune.yaml
-# Table:  python3 scripts/pp_table.py results/runs/pp_tune
+# Table and curves, beside the unchanged runs:
+#   ./build/tarmac report results/runs/pp_same/easy_*/seed_* results/runs/pp_tune/*/seed_* --out results/pp_easy_tune \
+#       --metric steps_taken --curve-metric env_steps_taken --group-by train.lr_final,train.entropy_coef
+# Result (session 17; results/predator_prey.md "Learning-rate decay"): lr decay 8.95 +- 0.03 steps,
+# entropy 0.001 9.56 +- 0.11, neither 11.51 +- 2.25.
 out: results/runs/pp_tune
 jobs: 1
 order: seeds
@@ -20,4 +24,4 @@ runs:
     overrides: [train.updates=5000, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=2500, model.round_timing=same_step, train.lr_final=0.0001]
   - name: easy_entropy
     config: configs/pp/easy_ic3net_tarmac2.yaml
-    overrides: [train.updates=5000, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=2500, model.round_timing=same_step, train.entropy_coef=0.001]
+    overrides: [train.updates=5000, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=2500, model.round_timing=same_step, train.entropy_coef=0.001, train.lr_final=-1]

@@ -22,4 +22,4 @@ runs:
     overrides: [train.updates=5000, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=2500]
   - name: easy_ic3net_tarmac2
     config: configs/pp/easy_ic3net_tarmac2.yaml
-    overrides: [train.updates=5000, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=2500, model.round_timing=next_step]
+    overrides: [train.updates=5000, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=2500, model.round_timing=next_step, train.lr_final=-1]

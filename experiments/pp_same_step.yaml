@@ -12,7 +12,7 @@ seeds: [1, 2, 3]
 runs:
   - name: easy_ic3net_tarmac2
     config: configs/pp/easy_ic3net_tarmac2.yaml
-    overrides: [train.updates=5000, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=2500, model.round_timing=same_step]
+    overrides: [train.updates=5000, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=2500, model.round_timing=same_step, train.lr_final=-1]
   - name: hard_ic3net_tarmac2
     config: configs/pp/hard_ic3net_tarmac2.yaml
     overrides: [train.updates=1800, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=900, model.round_timing=same_step]

@@ -26,7 +26,7 @@ runs:
     overrides: [train.updates=5000, train.log_interval=50, train.checkpoint_interval=100, train.gate_warmup=0]
   - name: easy_ic3net_tarmac2
     config: configs/pp/easy_ic3net_tarmac2.yaml
-    overrides: [train.updates=5000, train.log_interval=50, train.checkpoint_interval=100, train.gate_warmup=0, model.round_timing=next_step]
+    overrides: [train.updates=5000, train.log_interval=50, train.checkpoint_interval=100, train.gate_warmup=0, model.round_timing=next_step, train.lr_final=-1]
   - name: medium_commnet
     config: configs/pp/medium_commnet.yaml
     overrides: [train.updates=1500, train.log_interval=50, train.checkpoint_interval=100]

@@ -1,4 +1,4 @@
-seed: 1
+seed: 3
 env:
   name: predator_prey
   difficulty: hard
@@ -15,6 +15,7 @@ model:
   key_dim: 16
   value_dim: 32
   rounds: 2
+  round_timing: next_step
   critic_hidden: 128
   gate: both
   encoder: linear
@@ -23,8 +24,9 @@ model:
 train:
   algo: ic3net
   mean_ratio: 0.0
+  team_reward: false
   num_envs: 64
-  updates: 450
+  updates: 1800
   lr: 0.001
   lr_final: -1
   rmsprop_alpha: 0.97
@@ -37,11 +39,12 @@ train:
   gae_lambda: 1
   normalize_advantages: false
   max_grad_norm: 0
+  gate_warmup: 900
   bptt: 10
   shards: 2
   threads: 1
   log_interval: 50
-  checkpoint_interval: 100
+  checkpoint_interval: 50
 eval:
   episodes: 1000
   seed: 1000003

@@ -28,14 +28,19 @@ model:
 train:
   algo: ic3net
   mean_ratio: 0.0
-  # Every gate held open and untrained for the first 2500 updates (half of the budget of
-  # experiments/pp_*_warm.yaml); without it the gates shut before the messages mean anything
-  # (results/predator_prey.md, "Gate warm-up"). IC3Net has no warm-up.
+  # Every gate held open and untrained for the first 2500 updates (half of the budget); without
+  # it the gates shut before the messages mean anything (results/predator_prey.md, "Gate
+  # warm-up"). IC3Net has no warm-up.
   gate_warmup: 2500
   num_envs: 64
   shards: 2
-  updates: 20000
+  # 5000 updates (3.5M env steps) with the learning rate falling linearly to 1e-4: 8.98, 8.95 and
+  # 8.90 steps on seeds 1-3, against 9.17, 9.35 and 16.02 at a constant 1e-3, whose seed 3
+  # collapsed (experiments/pp_easy_tune.yaml, results/predator_prey.md "Learning-rate decay").
+  # Runs before 2026-12-18 used 20000 updates at a constant rate (train.lr_final=-1).
+  updates: 5000
   lr: 0.001
+  lr_final: 0.0001
   rmsprop_alpha: 0.97
   rmsprop_eps: 1.0e-06
   gamma: 1.0
