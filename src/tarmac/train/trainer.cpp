@@ -224,7 +224,7 @@ std::string Trainer::start_root(int threads) {
          {"checkpoint.pt", "checkpoint.pt.tmp", "final_eval.json"}) {
       std::filesystem::remove(out_dir_ + "/" + stale);
     }
-    // The ends of an extended run that the old run left (change_updates()).
+    // What an extended earlier run kept (record_updates_change()).
     for (const auto& entry : std::filesystem::directory_iterator(out_dir_)) {
       const std::string name = entry.path().filename().string();
       auto ends_with = [&](const std::string& tail) {
