@@ -3,6 +3,7 @@
 # the run. At the constant rate, seed 1 reached 17.69 training steps at update 3000 and then lost
 # it: its gates fell from about 90% to 50-60% open and it ended near 27 steps, the level of a
 # search without messages. This asks whether a shrinking rate keeps what was learnt.
+# Result (session 18): 15.54 steps, 98.5% success, 31.54 with messages zeroed.
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_medium_long_lr.yaml
 #   python3 scripts/pp_table.py results/runs/pp_medium_long_lr
