@@ -3,14 +3,16 @@
 # the run. At the constant rate, seed 1 reached 17.69 training steps at update 3000 and then lost
 # it: its gates fell from about 90% to 50-60% open and it ended near 27 steps, the level of a
 # search without messages. This asks whether a shrinking rate keeps what was learnt.
-# Result (session 18): 15.54 steps, 98.5% success, 31.54 with messages zeroed.
+# Result (session 18): seed 1 15.54 steps, 98.5% success, 31.54 with messages zeroed. Seeds 2 and 3
+# were started at the end of session 18 and stopped with their checkpoints committed; the same
+# command resumes them.
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_medium_long_lr.yaml
 #   python3 scripts/pp_table.py results/runs/pp_medium_long_lr
 out: results/runs/pp_medium_long_lr
 jobs: 1
 order: seeds
-seeds: [1]
+seeds: [1, 2, 3]
 runs:
   - name: medium_ic3net_tarmac2
     config: configs/pp/medium_ic3net_tarmac2.yaml
