@@ -3,9 +3,8 @@
 # the run. At the constant rate, seed 1 reached 17.69 training steps at update 3000 and then lost
 # it: its gates fell from about 90% to 50-60% open and it ended near 27 steps, the level of a
 # search without messages. This asks whether a shrinking rate keeps what was learnt.
-# Result (session 18): seed 1 15.54 steps, 98.5% success, 31.54 with messages zeroed. Seeds 2 and 3
-# were started at the end of session 18 and stopped with their checkpoints committed; the same
-# command resumes them.
+# Result: seed 1 15.54 steps, 98.5% success, 31.54 with messages zeroed (session 18); seeds 2 and 3
+# 27.70 and 27.09, their gates mostly shut and their messages unused (session 19): 23.44 +- 3.96.
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_medium_long_lr.yaml
 #   python3 scripts/pp_table.py results/runs/pp_medium_long_lr
