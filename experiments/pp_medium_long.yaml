@@ -15,7 +15,7 @@ seeds: [1, 2]
 runs:
   - name: medium_ic3net_tarmac2
     config: configs/pp/medium_ic3net_tarmac2.yaml
-    overrides: [train.updates=6000, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=750, model.round_timing=next_step]
+    overrides: [train.updates=6000, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=750, model.round_timing=next_step, train.lr_final=-1]
   - name: medium_ic3net
     config: configs/pp/medium_ic3net.yaml
     overrides: [train.updates=6000, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=750]

@@ -5,6 +5,8 @@
 # and 3 had shut most of their gates by update 3300 (25-34% open) and ended at 27.70 and 27.09
 # steps, unchanged with their messages zeroed. This asks whether those seeds learn to use their
 # messages when the gates stay open longer.
+# Result (session 19): 15.95, 19.30 and 19.63 steps (18.30 +- 1.18), every seed using its messages
+# (9.0-15.2 steps more with them zeroed); now the recipe of configs/pp/medium_ic3net_tarmac2.yaml.
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_medium_long_warm.yaml
 #   python3 scripts/pp_table.py results/runs/pp_medium_long_warm

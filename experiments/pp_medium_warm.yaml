@@ -21,4 +21,4 @@ runs:
     overrides: [train.updates=1500, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=750]
   - name: medium_ic3net_tarmac2
     config: configs/pp/medium_ic3net_tarmac2.yaml
-    overrides: [train.updates=1500, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=750, model.round_timing=next_step]
+    overrides: [train.updates=1500, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=750, model.round_timing=next_step, train.lr_final=-1]

@@ -38,7 +38,7 @@ runs:
     overrides: [train.updates=1500, train.log_interval=50, train.checkpoint_interval=100, train.gate_warmup=0]
   - name: medium_ic3net_tarmac2
     config: configs/pp/medium_ic3net_tarmac2.yaml
-    overrides: [train.updates=1500, train.log_interval=50, train.checkpoint_interval=100, train.gate_warmup=0, model.round_timing=next_step]
+    overrides: [train.updates=1500, train.log_interval=50, train.checkpoint_interval=100, train.gate_warmup=0, model.round_timing=next_step, train.lr_final=-1]
   - name: hard_commnet
     config: configs/pp/hard_commnet.yaml
     overrides: [train.updates=450, train.log_interval=50, train.checkpoint_interval=100]

@@ -28,14 +28,19 @@ model:
 train:
   algo: ic3net
   mean_ratio: 0.0
-  # Every gate held open and untrained for the first 750 updates (half of the budget of
-  # experiments/pp_*_warm.yaml); without it the gates shut before the messages mean anything
-  # (results/predator_prey.md, "Gate warm-up"). IC3Net has no warm-up.
-  gate_warmup: 750
+  # Every gate held open and untrained for the first half of the run; without it the gates shut
+  # before the messages mean anything (results/predator_prey.md, "Gate warm-up"). IC3Net has no
+  # warm-up. 6000 updates (about 9M env steps) with the rate falling linearly to 1e-4 and 3000 of
+  # warm-up: 15.95, 19.30 and 19.63 steps on seeds 1-3 (18.30 +- 1.18), against 15.54, 27.70 and
+  # 27.09 with a warm-up of 750, where two seeds shut their gates (experiments/pp_medium_long_warm.yaml,
+  # results/predator_prey.md "A warm-up of half the run on medium"). Runs before 2026-12-18 used
+  # 10000 updates, a warm-up of 750 and a constant rate (train.lr_final=-1).
+  gate_warmup: 3000
   num_envs: 64
   shards: 2
-  updates: 10000
+  updates: 6000
   lr: 0.001
+  lr_final: 0.0001
   rmsprop_alpha: 0.97
   rmsprop_eps: 1.0e-06
   gamma: 1.0

@@ -1,0 +1,23 @@
+# Predator-Prey hard at 4x the budget of experiments/pp_hard_warm.yaml: 7200 updates of 64
+# episodes (about 35M environment steps), the rate falling linearly from 1e-3 to 1e-4, and the
+# gates held open and untrained for the first half of the run (3600 updates), the recipe of
+# experiments/pp_medium_long_warm.yaml. On medium, a warm-up of 750 of 6000 updates left two
+# seeds of three with their gates shut and their messages unused. At the constant rate and a
+# warm-up of 900, hard seed 1 was still improving slowly when stopped at about 17M
+# environment steps (IC3Net 70.04, 2-round 73.62 training steps; results/predator_prey.md,
+# "Longer runs"). One seed each, 2-round first; about 2.7 hours of one core per run, so a run
+# spans sessions: commit its checkpoint before stopping.
+# Run from the repository root:
+#   ./build/tarmac sweep --spec experiments/pp_hard_long_warm.yaml
+#   python3 scripts/pp_table.py results/runs/pp_hard_long_warm
+out: results/runs/pp_hard_long_warm
+jobs: 1
+order: seeds
+seeds: [1]
+runs:
+  - name: hard_ic3net_tarmac2
+    config: configs/pp/hard_ic3net_tarmac2.yaml
+    overrides: [train.updates=7200, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=3600, model.round_timing=next_step, train.lr_final=0.0001]
+  - name: hard_ic3net
+    config: configs/pp/hard_ic3net.yaml
+    overrides: [train.updates=7200, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=3600, train.lr_final=0.0001]
