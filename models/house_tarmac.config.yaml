@@ -1,4 +1,4 @@
-seed: 2
+seed: 1
 env:
   name: house
   num_agents: 4
@@ -15,6 +15,9 @@ env:
   agent_radius: 0.15
   extra_doors: 2
   max_objects: 3
+  spawn_dist_min: 2
+  curr_start: 13
+  curr_end: 113
   fixed_house: 0
 model:
   comm: tarmac
@@ -22,6 +25,7 @@ model:
   key_dim: 16
   value_dim: 32
   rounds: 1
+  round_timing: next_step
   critic_hidden: 128
   gate: both
   encoder: conv
@@ -30,8 +34,9 @@ model:
 train:
   algo: a2c
   mean_ratio: 0
-  num_envs: 4
-  updates: 600
+  team_reward: false
+  num_envs: 16
+  updates: 1500
   lr: 0.0007
   lr_final: -1
   rmsprop_alpha: 0.99
@@ -44,11 +49,12 @@ train:
   gae_lambda: 1
   normalize_advantages: true
   max_grad_norm: 0.5
+  gate_warmup: 0
   bptt: 0
   shards: 2
   threads: 1
   log_interval: 10
-  checkpoint_interval: 20
+  checkpoint_interval: 10
 eval:
   episodes: 1000
   seed: 1000003
