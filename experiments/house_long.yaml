@@ -8,6 +8,7 @@
 # core per run, so a run spans sessions: commit its checkpoint before a session ends.
 # Run from the repository root:  ./build/tarmac sweep --spec experiments/house_long.yaml
 # Table:  python3 scripts/house_table.py results/runs/house_long
+# The three runs share one override list (a YAML anchor, &house_long).
 out: results/runs/house_long
 jobs: 1
 order: seeds
@@ -15,10 +16,10 @@ seeds: [1, 2, 3]
 runs:
   - name: tarmac
     config: configs/house/tarmac.yaml
-    overrides: [env.width=32, env.height=32, model.image=32x32x3, "model.conv_layers=16:4:2,32:3:2,32:3:2", train.num_envs=16, train.updates=1500, train.checkpoint_interval=10, eval.episodes=1000, env.spawn_dist_min=2, env.curr_start=13, env.curr_end=113]
+    overrides: &house_long [env.width=32, env.height=32, model.image=32x32x3, "model.conv_layers=16:4:2,32:3:2,32:3:2", train.num_envs=16, train.updates=1500, train.checkpoint_interval=10, eval.episodes=1000, env.spawn_dist_min=2, env.curr_start=13, env.curr_end=113]
   - name: none
     config: configs/house/none.yaml
-    overrides: [env.width=32, env.height=32, model.image=32x32x3, "model.conv_layers=16:4:2,32:3:2,32:3:2", train.num_envs=16, train.updates=1500, train.checkpoint_interval=10, eval.episodes=1000, env.spawn_dist_min=2, env.curr_start=13, env.curr_end=113]
+    overrides: *house_long
   - name: mean
     config: configs/house/mean.yaml
-    overrides: [env.width=32, env.height=32, model.image=32x32x3, "model.conv_layers=16:4:2,32:3:2,32:3:2", train.num_envs=16, train.updates=1500, train.checkpoint_interval=10, eval.episodes=1000, env.spawn_dist_min=2, env.curr_start=13, env.curr_end=113]
+    overrides: *house_long
