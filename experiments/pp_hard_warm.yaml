@@ -17,4 +17,4 @@ runs:
     overrides: [train.updates=1800, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=900]
   - name: hard_ic3net_tarmac2
     config: configs/pp/hard_ic3net_tarmac2.yaml
-    overrides: [train.updates=1800, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=900, model.round_timing=next_step]
+    overrides: [train.updates=1800, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=900, model.round_timing=next_step, train.lr_final=-1]

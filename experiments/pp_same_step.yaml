@@ -15,7 +15,7 @@ runs:
     overrides: [train.updates=5000, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=2500, model.round_timing=same_step, train.lr_final=-1]
   - name: hard_ic3net_tarmac2
     config: configs/pp/hard_ic3net_tarmac2.yaml
-    overrides: [train.updates=1800, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=900, model.round_timing=same_step]
+    overrides: [train.updates=1800, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=900, model.round_timing=same_step, train.lr_final=-1]
   - name: medium_ic3net_tarmac2
     config: configs/pp/medium_ic3net_tarmac2.yaml
     overrides: [train.updates=1500, train.log_interval=50, train.checkpoint_interval=50, train.gate_warmup=750, model.round_timing=same_step, train.lr_final=-1]

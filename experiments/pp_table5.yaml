@@ -50,4 +50,4 @@ runs:
     overrides: [train.updates=450, train.log_interval=50, train.checkpoint_interval=100, train.gate_warmup=0]
   - name: hard_ic3net_tarmac2
     config: configs/pp/hard_ic3net_tarmac2.yaml
-    overrides: [train.updates=450, train.log_interval=50, train.checkpoint_interval=100, train.gate_warmup=0, model.round_timing=next_step]
+    overrides: [train.updates=450, train.log_interval=50, train.checkpoint_interval=100, train.gate_warmup=0, model.round_timing=next_step, train.lr_final=-1]

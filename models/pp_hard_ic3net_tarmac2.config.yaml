@@ -1,4 +1,4 @@
-seed: 3
+seed: 1
 env:
   name: predator_prey
   difficulty: hard
@@ -26,9 +26,9 @@ train:
   mean_ratio: 0.0
   team_reward: false
   num_envs: 64
-  updates: 1800
+  updates: 7200
   lr: 0.001
-  lr_final: -1
+  lr_final: 0.0001
   rmsprop_alpha: 0.97
   rmsprop_eps: 1.0e-06
   gamma: 1.0
@@ -39,7 +39,7 @@ train:
   gae_lambda: 1
   normalize_advantages: false
   max_grad_norm: 0
-  gate_warmup: 900
+  gate_warmup: 3600
   bptt: 10
   shards: 2
   threads: 1

@@ -28,14 +28,20 @@ model:
 train:
   algo: ic3net
   mean_ratio: 0.0
-  # Every gate held open and untrained for the first 900 updates (half of the budget of
-  # experiments/pp_*_warm.yaml); without it the gates shut before the messages mean anything
-  # (results/predator_prey.md, "Gate warm-up"). IC3Net has no warm-up.
-  gate_warmup: 900
+  # Every gate held open and untrained for the first half of the run; without it the gates shut
+  # before the messages mean anything (results/predator_prey.md, "Gate warm-up"). IC3Net has no
+  # warm-up. 7200 updates (about 35M env steps) with the rate falling linearly to 1e-4 and 3600 of
+  # warm-up, the medium recipe: 45.90 steps on seed 1 (72.2% success; 75.28 with its messages
+  # zeroed), against 72.29-75.23 over 3 seeds with 1800 updates, a warm-up of 900 and a constant
+  # rate (experiments/pp_hard_long_warm.yaml, results/predator_prey.md "Hard with the gates held
+  # open for half of 7200 updates"). Runs before 2026-12-18 used 10000 updates, a warm-up of 900
+  # and a constant rate (train.lr_final=-1).
+  gate_warmup: 3600
   num_envs: 64
   shards: 2
-  updates: 10000
+  updates: 7200
   lr: 0.001
+  lr_final: 0.0001
   rmsprop_alpha: 0.97
   rmsprop_eps: 1.0e-06
   gamma: 1.0
