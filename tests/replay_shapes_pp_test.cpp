@@ -319,7 +319,27 @@ TEST(ReplayCli, ShapesAndPredatorPreyTrainReplayRenderAnalyze) {
     EXPECT_EQ(ReadFile(scratch.Sub(env + ".gif")).substr(0, 6), "GIF89a");
     EXPECT_TRUE(fs::exists(frames + "/frame_0006.png"));
     EXPECT_FALSE(fs::exists(frames + "/frame_0007.png"));
-    if (env != "shapes") continue;
+    if (env != "shapes") {
+      const std::string out = scratch.Sub("pp_fig");
+      r = RunCli("analyze " + ShellQuote(dir) +
+                     " --figure pp_attention --out " + ShellQuote(out),
+                 scratch);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const nlohmann::json j =
+          nlohmann::json::parse(ReadFile(out + "/pp_attention.json"));
+      EXPECT_EQ(j["episodes"], 2);
+      EXPECT_EQ(j["round"], 0);
+      EXPECT_TRUE(j["receivers"]["far"]["senders"].contains("on_prey"));
+      EXPECT_TRUE(fs::exists(out + "/pp_attention.png"));
+      r = RunCli("analyze " + ShellQuote(dir) + " --figure pp_atention --out " +
+                     ShellQuote(out),
+                 scratch);
+      EXPECT_NE(r.exit_code, 0);
+      EXPECT_NE(r.err.find("unknown figure 'pp_atention'"), std::string::npos)
+          << r.err;
+      EXPECT_NE(r.err.find("pp_attention)"), std::string::npos) << r.err;
+      continue;
+    }
     const std::string out = scratch.Sub("fig");
     r = RunCli("analyze " + ShellQuote(dir) + " --figure shapes_strip --out " +
                    ShellQuote(out),

@@ -1,6 +1,8 @@
 // `tarmac analyze REPLAY_DIR --figure NAME --out DIR`: the paper's
-// interpretation figures (Figure 4, Traffic Junction; Figure 2, SHAPES) from a
+// interpretation figures (Figure 4, Traffic Junction; Figure 2, SHAPES) and
+// the attention by place relative to the prey (Predator-Prey) from a
 // directory of replays, as PNG plus JSON.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include "cli/commands.h"
 #include "tarmac/eval/interpret.h"
 #include "tarmac/eval/interpret_output.h"
+#include "tarmac/eval/interpret_pp.h"
 #include "tarmac/eval/interpret_strip.h"
 #include "tarmac/eval/replay.h"
 #include "tarmac/util/file_io.h"
@@ -22,7 +25,8 @@ void add_analyze_command(CLI::App& app) {
       "analyze",
       "Interpretation figures from replays: brake_heatmap (paper Fig. 4a), "
       "attention_heatmap (4b), active_vs_attended (4c), all (Traffic "
-      "Junction); shapes_strip (Fig. 2, SHAPES)");
+      "Junction); shapes_strip (Fig. 2, SHAPES); pp_attention (whom "
+      "predators attend to, Predator-Prey)");
   auto dir = std::make_shared<std::string>();
   auto figure = std::make_shared<std::string>("all");
   auto out = std::make_shared<std::string>();
@@ -32,7 +36,7 @@ void add_analyze_command(CLI::App& app) {
       ->required();
   cmd->add_option("--figure", *figure,
                   "brake_heatmap | attention_heatmap | active_vs_attended | "
-                  "all | shapes_strip")
+                  "all | shapes_strip | pp_attention")
       ->capture_default_str();
   cmd->add_option("--out", *out, "directory for NAME.png and NAME.json")
       ->required();
@@ -88,7 +92,45 @@ void add_analyze_command(CLI::App& app) {
       std::printf("\n");
       return;
     }
-    check_interpretation_figure(*figure);
+    if (*figure == kPpAttentionFigure) {
+      PpAttention data(options->round);
+      for (const std::string& path : list_replay_files(*dir)) {
+        data.add(read_replay_file(path), path);
+      }
+      std::error_code ec;
+      std::filesystem::create_directories(*out, ec);
+      if (ec) throw InputError("cannot create directory '" + *out + "'");
+      const std::string base =
+          (std::filesystem::path(*out) / kPpAttentionFigure).string();
+      data.render().write_png(base + ".png");
+      write_text_file(base + ".json", data.to_json().dump(1) + "\n");
+      std::fprintf(stderr, "[analyze] wrote %s.png and %s.json\n", base.c_str(),
+                   base.c_str());
+      std::printf("episodes %d  round %d  mean weight per sender\n",
+                  data.episodes(), data.round());
+      for (int r = 0; r < kPreyRelations; ++r) {
+        std::printf("  receiver %-8s", prey_relation_name(r));
+        for (int g : kSenderGroupOrder) {
+          const double m = data.mean(r, g);
+          if (std::isfinite(m)) {
+            std::printf("  %s %.3f", sender_group_name(g), m);
+          } else {
+            std::printf("  %s n/a", sender_group_name(g));
+          }
+        }
+        std::printf("\n");
+      }
+      return;
+    }
+    const std::vector<std::string> names = interpretation_figure_names();
+    if (*figure != "all" &&
+        std::find(names.begin(), names.end(), *figure) == names.end()) {
+      std::string known;
+      for (const std::string& n : names) known += n + ", ";
+      throw InputError("unknown figure '" + *figure + "' (known: " + known +
+                       "all, " + kShapesStripFigure + ", " +
+                       kPpAttentionFigure + ")");
+    }
     Interpretation data(*options);
     for (const std::string& path : list_replay_files(*dir)) {
       data.add(read_replay_file(path), path);
