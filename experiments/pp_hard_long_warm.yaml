@@ -5,15 +5,17 @@
 # seeds of three with their gates shut and their messages unused. At the constant rate and a
 # warm-up of 900, hard seed 1 was still improving slowly when stopped at about 17M
 # environment steps (IC3Net 70.04, 2-round 73.62 training steps; results/predator_prey.md,
-# "Longer runs"). One seed each, 2-round first; about 2.7 hours of one core per run, so a run
-# spans sessions: commit its checkpoint before stopping.
+# "Longer runs"). 2-round first; 1.6-1.9 hours of one core per run, so a run can span sessions:
+# commit its checkpoint before stopping.
+# Result, seed 1 (sessions 19-20): 2-round 45.90 steps, IC3Net 52.92 (paper 35.57 and 52.4), the
+# 2-round model ahead in every window of training; now the recipe of configs/pp/hard_ic3net_tarmac2.yaml.
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_long_warm.yaml
 #   python3 scripts/pp_table.py results/runs/pp_hard_long_warm
 out: results/runs/pp_hard_long_warm
 jobs: 1
 order: seeds
-seeds: [1]
+seeds: [1, 2, 3]
 runs:
   - name: hard_ic3net_tarmac2
     config: configs/pp/hard_ic3net_tarmac2.yaml
