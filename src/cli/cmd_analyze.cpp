@@ -2,7 +2,6 @@
 // interpretation figures (Figure 4, Traffic Junction; Figure 2, SHAPES) and
 // the attention by place relative to the prey (Predator-Prey) from a
 // directory of replays, as PNG plus JSON.
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -73,11 +72,7 @@ void add_analyze_command(CLI::App& app) {
       const int k = pick_strip_episode(replays, *strip_agents);
       strip->round = options->round;
       strip->threshold = options->threshold;
-      std::error_code ec;
-      std::filesystem::create_directories(*out, ec);
-      if (ec) throw InputError("cannot create directory '" + *out + "'");
-      const std::string base =
-          (std::filesystem::path(*out) / kShapesStripFigure).string();
+      const std::string base = figure_base_path(*out, kShapesStripFigure);
       nlohmann::json numbers = shapes_strip_json(replays[k], *strip);
       numbers["replay"] = paths[k];
       render_shapes_strip(replays[k], *strip).write_png(base + ".png");
@@ -97,11 +92,7 @@ void add_analyze_command(CLI::App& app) {
       for (const std::string& path : list_replay_files(*dir)) {
         data.add(read_replay_file(path), path);
       }
-      std::error_code ec;
-      std::filesystem::create_directories(*out, ec);
-      if (ec) throw InputError("cannot create directory '" + *out + "'");
-      const std::string base =
-          (std::filesystem::path(*out) / kPpAttentionFigure).string();
+      const std::string base = figure_base_path(*out, kPpAttentionFigure);
       data.render().write_png(base + ".png");
       write_text_file(base + ".json", data.to_json().dump(1) + "\n");
       std::fprintf(stderr, "[analyze] wrote %s.png and %s.json\n", base.c_str(),
@@ -122,15 +113,7 @@ void add_analyze_command(CLI::App& app) {
       }
       return;
     }
-    const std::vector<std::string> names = interpretation_figure_names();
-    if (*figure != "all" &&
-        std::find(names.begin(), names.end(), *figure) == names.end()) {
-      std::string known;
-      for (const std::string& n : names) known += n + ", ";
-      throw InputError("unknown figure '" + *figure + "' (known: " + known +
-                       "all, " + kShapesStripFigure + ", " +
-                       kPpAttentionFigure + ")");
-    }
+    check_interpretation_figure(*figure);
     Interpretation data(*options);
     for (const std::string& path : list_replay_files(*dir)) {
       data.add(read_replay_file(path), path);

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "tarmac/eval/interpret_plots.h"
+#include "tarmac/eval/interpret_pp.h"
+#include "tarmac/eval/interpret_strip.h"
 #include "tarmac/util/file_io.h"
 #include "tarmac/util/params.h"
 
@@ -13,14 +15,9 @@ namespace {
 
 using nlohmann::ordered_json;
 
-// JSON has no NaN: undefined values are null.
-ordered_json number(double v) {
-  return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
-}
-
 ordered_json numbers(const std::vector<double>& values) {
   ordered_json out = ordered_json::array();
-  for (double v : values) out.push_back(number(v));
+  for (double v : values) out.push_back(json_number(v));
   return out;
 }
 
@@ -49,7 +46,7 @@ ordered_json cell_json(const CellStats& stats) {
     ordered_json mean_row = ordered_json::array(),
                  count_row = ordered_json::array();
     for (int c = 0; c < stats.cols; ++c) {
-      mean_row.push_back(number(stats.mean(r, c)));
+      mean_row.push_back(json_number(stats.mean(r, c)));
       const int64_t n = stats.count[static_cast<size_t>(r) * stats.cols + c];
       count_row.push_back(n);
       total += n;
@@ -112,10 +109,10 @@ ordered_json active_json(const Interpretation& data) {
     shifts.push_back(
         {{"shift", k},
          {"pairs", data.shifted_pairs(k)},
-         {"pooled", number(data.shifted_spearman(k))},
+         {"pooled", json_number(data.shifted_spearman(k))},
          {"pairs_active_ge2", data.shifted_pairs(k, 2)},
-         {"pooled_active_ge2", number(data.shifted_spearman(k, 2))},
-         {"mean_curves", number(data.mean_curve_spearman(k))}});
+         {"pooled_active_ge2", json_number(data.shifted_spearman(k, 2))},
+         {"mean_curves", json_number(data.mean_curve_spearman(k))}});
   }
   j["spearman"] = std::move(shifts);
   j["paper_spearman"] = {{"shift_0", 0.49}, {"shift_3", 0.53}};
@@ -135,7 +132,20 @@ void check_interpretation_figure(const std::string& name) {
     known += n + " ";
   }
   if (name == "all") return;
-  throw InputError("unknown figure '" + name + "' (known: " + known + "all)");
+  throw InputError("unknown figure '" + name + "' (known: " + known + "all " +
+                   kShapesStripFigure + " " + kPpAttentionFigure + ")");
+}
+
+std::string figure_base_path(const std::string& out_dir,
+                             const std::string& name) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw InputError("cannot create directory '" + out_dir + "'");
+  return (std::filesystem::path(out_dir) / name).string();
+}
+
+ordered_json json_number(double v) {
+  return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
 }
 
 std::string interpretation_json(const Interpretation& data,
@@ -158,10 +168,7 @@ std::vector<std::string> write_interpretation(const Interpretation& data,
     }
     return files;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) throw InputError("cannot create directory '" + out_dir + "'");
-  const std::string base = (std::filesystem::path(out_dir) / name).string();
+  const std::string base = figure_base_path(out_dir, name);
   std::vector<std::string> files = {base + ".png", base + ".json"};
   if (name == "brake_heatmap") {
     render_brake_heatmap(data).write_png(files[0]);

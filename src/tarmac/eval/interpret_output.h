@@ -3,6 +3,7 @@
 #ifndef TARMAC_EVAL_INTERPRET_OUTPUT_H_
 #define TARMAC_EVAL_INTERPRET_OUTPUT_H_
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -14,9 +15,17 @@ namespace tarmac {
 // active_vs_attended (4c).
 std::vector<std::string> interpretation_figure_names();
 
-// Throws InputError naming the known figures unless `name` is one of them or
-// "all".
+// Throws InputError naming every figure of `tarmac analyze` (these, "all",
+// shapes_strip and pp_attention) unless `name` is one of these or "all".
 void check_interpretation_figure(const std::string& name);
+
+// Creates `out_dir` (InputError if it cannot) and returns OUT_DIR/NAME, the
+// path of a figure's files without their extension.
+std::string figure_base_path(const std::string& out_dir,
+                             const std::string& name);
+
+// `v` as JSON, null when it is not finite (JSON has no NaN).
+nlohmann::ordered_json json_number(double v);
 
 // The numbers behind figure `name` as one JSON object: per-cell means and
 // counts for the heatmaps; per-step mean curves, and the Spearman values at

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "tarmac/eval/interpret_output.h"
 #include "tarmac/util/params.h"
 #include "tarmac/viz/palette.h"
 #include "tarmac/viz/plot.h"
@@ -15,11 +16,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 int cell(int relation, int group) { return relation * kSenderGroups + group; }
-
-nlohmann::ordered_json number(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v)
-                          : nlohmann::ordered_json(nullptr);
-}
 
 int scene_int(const Replay& replay, const char* key,
               const std::string& origin) {
@@ -175,10 +171,11 @@ nlohmann::ordered_json PpAttention::to_json() const {
       for (const auto& means : episode_means_) {
         with += std::isfinite(means[cell(r, g)]) ? 1 : 0;
       }
-      senders[sender_group_name(g)] = {{"mean", number(mean(r, g))},
-                                       {"se", number(standard_error(r, g))},
-                                       {"pairs", pairs(r, g)},
-                                       {"episodes", with}};
+      senders[sender_group_name(g)] = {
+          {"mean", json_number(mean(r, g))},
+          {"se", json_number(standard_error(r, g))},
+          {"pairs", pairs(r, g)},
+          {"episodes", with}};
     }
     receivers[prey_relation_name(r)] = {{"rows", rows_[r]},
                                         {"senders", std::move(senders)}};
