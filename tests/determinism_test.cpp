@@ -184,6 +184,28 @@ TEST(Determinism, ThreadCountDoesNotChangeResults) {
   expect_same_run(dir.Sub("one"), dir.Sub("two"));
 }
 
+// IC3Net's LSTM (model.rnn=lstm) carries a memory cell through the rollout,
+// blanked for cars entering a slot and detached at BPTT boundaries: its runs
+// repeat exactly and do not depend on the thread count either.
+TEST(Determinism, LstmRunsRepeatAndIgnoreThreads) {
+  ScratchDir dir;
+  const std::vector<std::string> common = {
+      "model.rnn=lstm", "train.bptt=3", "train.updates=4", "eval.episodes=10"};
+  std::vector<std::string> one = common, two = common;
+  one.push_back("train.threads=1");
+  two.push_back("train.threads=2");
+  train(TinyConfig(one), dir.Sub("a"));
+  train(TinyConfig(one), dir.Sub("b"));
+  train(TinyConfig(two), dir.Sub("two"));
+  expect_same_run(dir.Sub("a"), dir.Sub("b"));
+  expect_same_run(dir.Sub("a"), dir.Sub("two"));
+  // And it is another model than the GRU run of the same seed.
+  train(TinyConfig({"train.bptt=3", "train.updates=4", "eval.episodes=10"}),
+        dir.Sub("gru"));
+  EXPECT_NE(deterministic_rows(dir.Sub("a")),
+            deterministic_rows(dir.Sub("gru")));
+}
+
 // A run stopped through the stop flag (as on SIGINT) and resumed ends exactly
 // like an uninterrupted run. The flag is raised by a watcher thread once the
 // run has logged two rows; the point where the trainer notices it varies, but

@@ -14,6 +14,7 @@
 #include "tarmac/train/config.h"
 #include "tarmac/train/trainer.h"
 #include "test_util.h"
+#include "torch_test_util.h"
 
 namespace tarmac {
 namespace {
@@ -22,26 +23,15 @@ constexpr int kDense = 3;
 
 Policy make_policy(const std::string& kind, int rounds, bool same_step,
                    uint64_t seed = 7) {
-  PolicyOptions o;
-  o.dense_dim = kDense;
-  o.sparse_dim = 1;
-  o.sparse_slots = 1;
-  o.num_actions = 4;
-  o.critic_hidden = 8;
-  o.comm.kind = kind;
-  o.comm.hidden = 8;
-  o.comm.key_dim = 4;
-  o.comm.value_dim = 6;
+  PolicyOptions o = testing_util::SmallPolicyOptions(kind, kDense);
   o.comm.rounds = rounds;
   o.same_step_rounds = same_step;
   torch::manual_seed(seed);
   return Policy(o);
 }
 
-// One environment of `dense.size(0)` agents with the given dense observations.
 ObsBatch observations(const torch::Tensor& dense) {
-  const int64_t m = dense.size(0);
-  return {dense, torch::zeros({m, 1}, torch::kInt64), torch::zeros({m, 1})};
+  return testing_util::DenseObservations(dense);
 }
 
 // Action logits of agent 0 at the first step (zero state, no incoming

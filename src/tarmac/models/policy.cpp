@@ -1,6 +1,7 @@
 #include "tarmac/models/policy.h"
 
 #include <stdexcept>
+#include <tuple>
 
 #include "tarmac/models/gated_comm.h"
 
@@ -28,8 +29,15 @@ PolicyImpl::PolicyImpl(const PolicyOptions& options) : options_(options) {
   CommOptions first_round = options.comm;
   if (options.same_step_rounds) first_round.rounds = 1;
   comm_ = register_module("comm", make_comm(first_round));
-  gru_ = register_module("gru", torch::nn::GRUCell(torch::nn::GRUCellOptions(
-                                    hidden + comm_->message_dim(), hidden)));
+  const int recurrent_in = hidden + comm_->message_dim();
+  if (options.lstm) {
+    lstm_ = register_module(
+        "lstm",
+        torch::nn::LSTMCell(torch::nn::LSTMCellOptions(recurrent_in, hidden)));
+  } else {
+    gru_ = register_module("gru", torch::nn::GRUCell(torch::nn::GRUCellOptions(
+                                      recurrent_in, hidden)));
+  }
   action_head_ = register_module(
       "action_head", torch::nn::Linear(hidden, options.num_actions));
   const int critic_in = 2 * hidden + options.num_actions;
@@ -56,11 +64,39 @@ torch::Tensor PolicyImpl::encode(const ObsBatch& obs) {
   return image_encoder_ ? image_encoder_->forward(obs) : encoder_->forward(obs);
 }
 
+void PolicyState::detach() {
+  h = h.detach();
+  message = message.detach();
+  if (cell.defined()) cell = cell.detach();
+}
+
+void PolicyState::keep_only(const torch::Tensor& keep) {
+  const torch::Tensor k3 = keep.unsqueeze(2);
+  h = h * k3;
+  message = message * k3;
+  open = open * keep;
+  if (cell.defined()) cell = cell * k3;
+}
+
 PolicyState PolicyImpl::initial_state(int num_envs, int max_agents) const {
   auto opts = torch::TensorOptions().dtype(torch::kFloat32);
-  return {torch::zeros({num_envs, max_agents, options_.comm.hidden}, opts),
-          torch::zeros({num_envs, max_agents, comm_->message_dim()}, opts),
-          torch::zeros({num_envs, max_agents}, opts)};
+  PolicyState state{
+      torch::zeros({num_envs, max_agents, options_.comm.hidden}, opts),
+      torch::zeros({num_envs, max_agents, comm_->message_dim()}, opts),
+      torch::zeros({num_envs, max_agents}, opts)};
+  if (lstm_) {
+    state.cell =
+        torch::zeros({num_envs, max_agents, options_.comm.hidden}, opts);
+  }
+  return state;
+}
+
+std::pair<torch::Tensor, torch::Tensor> PolicyImpl::recur(
+    const torch::Tensor& input, const torch::Tensor& h,
+    const torch::Tensor& cell) {
+  if (!lstm_) return {gru_->forward(input, h), torch::Tensor()};
+  auto next = lstm_->forward(input, std::make_tuple(h, cell));
+  return {std::get<0>(next), std::get<1>(next)};
 }
 
 namespace {
@@ -81,15 +117,18 @@ PolicyStep PolicyImpl::step(const ObsBatch& obs, const torch::Tensor& alive,
                               ? state.message.reshape({e * n, -1})
                               : torch::Tensor();
   torch::Tensor h_prev = state.h.reshape({e * n, hidden});
+  torch::Tensor cell_prev = state.cell.defined()
+                                ? state.cell.reshape({e * n, hidden})
+                                : torch::Tensor();
   torch::Tensor rows = alive.reshape({e * n}).nonzero().squeeze(1);
   // Only alive agents are encoded and stepped: in Traffic Junction most slots
   // are empty most of the time, and the GRU is most of the actor's cost.
   // Empty slots get the zero state directly.
   const bool packed = rows.size(0) != e * n;
-  torch::Tensor x, h;
+  torch::Tensor x, h, cell;
   if (!packed) {
     x = encode(obs);
-    h = gru_->forward(gru_input(x, message), h_prev);
+    std::tie(h, cell) = recur(gru_input(x, message), h_prev, cell_prev);
   } else {
     ObsBatch packed_obs{obs.dense.index_select(0, rows),
                         obs.sparse_index.index_select(0, rows),
@@ -97,8 +136,9 @@ PolicyStep PolicyImpl::step(const ObsBatch& obs, const torch::Tensor& alive,
     x = encode(packed_obs);
     torch::Tensor packed_message =
         message.defined() ? message.index_select(0, rows) : message;
-    h = gru_->forward(gru_input(x, packed_message),
-                      h_prev.index_select(0, rows));
+    std::tie(h, cell) = recur(
+        gru_input(x, packed_message), h_prev.index_select(0, rows),
+        cell_prev.defined() ? cell_prev.index_select(0, rows) : cell_prev);
   }
   const auto unpack = [&](const torch::Tensor& h_rows) {
     return packed ? torch::zeros({e * n, hidden}, h_rows.options())
@@ -113,10 +153,11 @@ PolicyStep PolicyImpl::step(const ObsBatch& obs, const torch::Tensor& alive,
         static_cast<int>(r), unpack(h).reshape({e, n, hidden}), alive, open);
     torch::Tensor c = comm.message.reshape({e * n, -1});
     if (packed) c = c.index_select(0, rows);
-    h = gru_->forward(torch::cat({x, c}, 1), h);
+    std::tie(h, cell) = recur(torch::cat({x, c}, 1), h, cell);
     out.comm_weights.push_back(comm.weights.at(0));
   }
   h = unpack(h);
+  if (cell.defined()) out.next.cell = unpack(cell).reshape({e, n, hidden});
   out.logits = action_head_->forward(h).reshape({e, n, -1});
   out.next.h = h.reshape({e, n, hidden});
   if (gated()) {
@@ -194,14 +235,17 @@ torch::Tensor PolicyImpl::value(const torch::Tensor& h,
 double PolicyImpl::actor_flops_per_agent(int n) const {
   const double hidden = options_.comm.hidden;
   const double in = hidden + comm_->message_dim();
-  const double gru = 2.0 * 3 * hidden * (in + hidden) + 12.0 * hidden;
+  // Per gate a matrix product of input and state; the LSTM has 4 gates, the
+  // GRU 3.
+  const double cell = lstm_ ? 2.0 * 4 * hidden * (in + hidden) + 16.0 * hidden
+                            : 2.0 * 3 * hidden * (in + hidden) + 12.0 * hidden;
   const double head = 2.0 * hidden * (options_.num_actions + (gated() ? 2 : 0));
   const double encoder =
       image_encoder_ ? image_encoder_->flops_per_row(options_.sparse_slots)
                      : encoder_->flops_per_row(options_.sparse_slots);
   double rounds = comm_->flops_per_agent(n);
-  for (const auto& m : round_comms_) rounds += gru + m->flops_per_agent(n);
-  return encoder + gru + head + rounds;
+  for (const auto& m : round_comms_) rounds += cell + m->flops_per_agent(n);
+  return encoder + cell + head + rounds;
 }
 
 double PolicyImpl::critic_flops_per_agent() const {

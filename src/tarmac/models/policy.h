@@ -1,6 +1,6 @@
 // The agent policy of paper section 4: observation encoder, 1-layer GRU (hidden
-// 128), action head, and a communication module; parameters are shared by all
-// agents. Plus the centralized critic, used only in training.
+// 128; or IC3Net's LSTM), action head, and a communication module; parameters
+// are shared by all agents. Plus the centralized critic, used only in training.
 #ifndef TARMAC_MODELS_POLICY_H_
 #define TARMAC_MODELS_POLICY_H_
 
@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tarmac/envs/env.h"
@@ -38,6 +39,10 @@ struct PolicyOptions {
   // steps again on the same observation, so rounds 2..R hear this step's
   // observations. Gated kinds gate those rounds with the gates of t - 1.
   bool same_step_rounds = false;
+  // The recurrent cell: false, the paper's GRU (section 4); true, IC3Net's
+  // LSTM (IC3Net/IC3Net comm.py, which the paper keeps for IC3Net + TarMAC),
+  // whose memory cell is carried in PolicyState::cell.
+  bool lstm = false;
 };
 
 // Ablation of the messages an agent reads, to measure what communication
@@ -62,6 +67,14 @@ struct PolicyState {
   // [E, N] 0/1: the gates applied at the previous step (zero at the start;
   // the alive mask for ungated policies), which gate same-step rounds.
   torch::Tensor open;
+  // [E, N, H] the LSTM's memory cell; undefined with the GRU.
+  torch::Tensor cell;
+
+  // Cuts the gradient through the state (truncated BPTT).
+  void detach();
+  // Multiplies every agent's state by `keep` [E, N] (0 blanks a slot, for an
+  // agent that enters it).
+  void keep_only(const torch::Tensor& keep);
 };
 
 // What one step of the policy produces.
@@ -84,14 +97,14 @@ class PolicyImpl : public torch::nn::Module {
   PolicyState initial_state(int num_envs, int max_agents) const;
 
   // One decentralized step: h^t = GRU([enc(o^t) || c^t], h^{t-1}) for alive
-  // agents (zero for inactive ones, so an agent that enters starts from a blank
-  // state), action logits from h^t, and the messages sent at t aggregated into
-  // c^{t+1}. With same_step_rounds the GRU then steps R - 1 more times on
-  // the same observation, each with the messages of the state before it.
-  // `alive` is a float 0/1 mask [E, N]. With a gated module (gated()) the step
-  // also returns gate_logits but leaves next.message empty (and comm_weights
-  // without the last round): the caller samples the gates and then calls
-  // communicate().
+  // agents (or the LSTM with its memory cell; zero for inactive ones, so an
+  // agent that enters starts from a blank state), action logits from h^t, and
+  // the messages sent at t aggregated into c^{t+1}. With same_step_rounds the
+  // GRU then steps R - 1 more times on the same observation, each with the
+  // messages of the state before it. `alive` is a float 0/1 mask [E, N]. With a
+  // gated module (gated()) the step also returns gate_logits but leaves
+  // next.message empty (and comm_weights without the last round): the caller
+  // samples the gates and then calls communicate().
   PolicyStep step(const ObsBatch& obs, const torch::Tensor& alive,
                   const PolicyState& state);
 
@@ -135,6 +148,13 @@ class PolicyImpl : public torch::nn::Module {
   // The aggregated messages [E, N, C] after the configured ablation.
   torch::Tensor ablate(const torch::Tensor& message) const;
 
+  // One step of the recurrent cell on rows of `input`: the new hidden state
+  // and, for the LSTM, the new memory cell (`cell` and the result's second
+  // tensor are undefined with the GRU).
+  std::pair<torch::Tensor, torch::Tensor> recur(const torch::Tensor& input,
+                                                const torch::Tensor& h,
+                                                const torch::Tensor& cell);
+
   // Same-step round r >= 2 (index r - 2) on hidden states h [E, N, H]: the
   // ablated message and its weights, gated by `open` for gated kinds.
   CommOutput same_step_round(int index, const torch::Tensor& h,
@@ -145,7 +165,9 @@ class PolicyImpl : public torch::nn::Module {
   MessageAblation ablation_ = MessageAblation::kNone;
   SparseEncoder encoder_{nullptr};
   ImageEncoder image_encoder_{nullptr};
+  // Exactly one of the two cells is registered (as "gru" or "lstm").
   torch::nn::GRUCell gru_{nullptr};
+  torch::nn::LSTMCell lstm_{nullptr};
   std::shared_ptr<CommModule> comm_;
   torch::nn::Linear action_head_{nullptr};
   torch::nn::Linear critic_in_{nullptr};

@@ -25,7 +25,16 @@ std::vector<ParamDef> main_defs() {
        0,
        0,
        {"none", "mean", "commnet", "tarmac", "ic3net", "ic3net_tarmac"}},
-      {"model.hidden", T::kInt, "128", "GRU hidden size", 1, 4096},
+      {"model.hidden", T::kInt, "128", "recurrent hidden size", 1, 4096},
+      {"model.rnn",
+       T::kString,
+       "gru",
+       "recurrent cell: gru (the paper's section 4) or lstm (IC3Net's, which "
+       "the paper keeps for IC3Net + TarMAC; its memory cell is carried "
+       "between steps)",
+       0,
+       0,
+       {"gru", "lstm"}},
       {"model.key_dim", T::kInt, "16", "TarMAC signature/query size d_k", 1,
        1024},
       {"model.value_dim", T::kInt, "32",
@@ -285,6 +294,7 @@ PolicyOptions Config::policy_options(const EnvSpec& spec) const {
   o.comm.value_dim = get_int("model.value_dim");
   o.comm.rounds = get_int("model.rounds");
   o.same_step_rounds = get_string("model.round_timing") == "same_step";
+  o.lstm = get_string("model.rnn") == "lstm";
   o.comm.gate_blocks_receiving = get_string("model.gate") == "both";
   o.own_value = get_string("train.algo") == "ic3net";
   const std::string image = get_string("model.image");

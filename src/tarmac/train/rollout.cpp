@@ -48,19 +48,13 @@ Rollout collect_rollout(Policy& policy, BatchedEnv& env,
     }
     torch::Tensor alive_t =
         torch::from_blob(alive.data(), {e_count, n}, torch::kFloat32).clone();
-    if (bptt > 0 && t > 0 && t % bptt == 0) {
-      state.h = state.h.detach();
-      state.message = state.message.detach();
-    }
+    if (bptt > 0 && t > 0 && t % bptt == 0) state.detach();
     // A new agent in a reused slot must not inherit its predecessor's memory or
     // messages.
     if (std::find(fresh.begin(), fresh.end(), 0.f) != fresh.end()) {
-      torch::Tensor keep =
-          torch::from_blob(fresh.data(), {e_count, n, 1}, torch::kFloat32)
-              .clone();
-      state.h = state.h * keep;
-      state.message = state.message * keep;
-      state.open = state.open * keep.squeeze(2);
+      state.keep_only(
+          torch::from_blob(fresh.data(), {e_count, n}, torch::kFloat32)
+              .clone());
     }
     PolicyStep out = policy->step(observation_tensors(env), alive_t, state);
     torch::Tensor log_p = torch::log_softmax(out.logits, 2);
