@@ -101,9 +101,9 @@ std::pair<torch::Tensor, torch::Tensor> PolicyImpl::recur(
 
 namespace {
 
-// GRU input [enc(o) || c]; `message` is undefined when there is no
-// communication.
-torch::Tensor gru_input(const torch::Tensor& x, const torch::Tensor& message) {
+// Input of the recurrent cell [enc(o) || c]; `message` is undefined when there
+// is no communication.
+torch::Tensor cell_input(const torch::Tensor& x, const torch::Tensor& message) {
   return message.defined() ? torch::cat({x, message}, 1) : x;
 }
 
@@ -128,7 +128,7 @@ PolicyStep PolicyImpl::step(const ObsBatch& obs, const torch::Tensor& alive,
   torch::Tensor x, h, cell;
   if (!packed) {
     x = encode(obs);
-    std::tie(h, cell) = recur(gru_input(x, message), h_prev, cell_prev);
+    std::tie(h, cell) = recur(cell_input(x, message), h_prev, cell_prev);
   } else {
     ObsBatch packed_obs{obs.dense.index_select(0, rows),
                         obs.sparse_index.index_select(0, rows),
@@ -137,7 +137,7 @@ PolicyStep PolicyImpl::step(const ObsBatch& obs, const torch::Tensor& alive,
     torch::Tensor packed_message =
         message.defined() ? message.index_select(0, rows) : message;
     std::tie(h, cell) = recur(
-        gru_input(x, packed_message), h_prev.index_select(0, rows),
+        cell_input(x, packed_message), h_prev.index_select(0, rows),
         cell_prev.defined() ? cell_prev.index_select(0, rows) : cell_prev);
   }
   const auto unpack = [&](const torch::Tensor& h_rows) {
