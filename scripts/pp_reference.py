@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Hand-written reference policies for Predator-Prey, on the episodes of a directory of replays.
 
-Usage: scripts/pp_reference.py REPLAY_DIR [--json]   (from `tarmac replay` of a predator_prey model)
+Usage: scripts/pp_reference.py REPLAY_DIR [--phases] [--json]   (from `tarmac replay` of a predator_prey model)
 
 How few steps can a policy take in these episodes? The script plays three scripted policies from
 each replay's prey cell and predator starts, with the environment's rules (moves of one cell,
@@ -17,6 +17,12 @@ is on the prey, or after max steps) and scores them as the environment does (`st
   same step (as if messages were read before acting, like the second round of IC3Net's code).
 - `oracle`: every predator knows the prey's cell from the start and walks straight to it (the
   largest Manhattan distance). No policy can do better.
+`--phases` splits each policy's steps in two: `find`, the steps until the first predator is on
+the prey (all of them when none gets there), and `gather`, the steps after it until the episode
+ends; `gather_bound` is the least `gather` the predators' cells at that moment allow (the largest
+Manhattan distance from a predator to the prey). `gather_excess`, the mean of `gather -
+gather_bound` over the successful episodes, is the time lost after the prey is found, which
+perfect same-step messages bring to 0 (a failed episode's gather is cut by the step limit).
 Walking to a cell moves along the rows first, then along the columns; ties between cells go to
 the lowest index (row-major). The learnt policy's figures are the replays' own (`learnt`).
 """
@@ -48,6 +54,13 @@ class Episode:
             raise ValueError("replay has no footer (cut short?)")
         self.learnt_steps = float(footer["metrics"]["steps_taken"])
         self.learnt_success = bool(footer["success"])
+        # Step row t holds the cells after t moves; the footer the cells after the last one.
+        n = int(scene["predators"])
+        trail = [[tuple(a["pos"]) for a in r["agents"][:n]] for r in rows if "t" in r]
+        trail.append([tuple(p) for p in footer["final_positions"][:n]])
+        self.learnt_first = next(
+            ((min(t, int(self.learnt_steps)), cells) for t, cells in enumerate(trail)
+             if self.prey in cells), (int(self.learnt_steps), trail[-1]))
 
     def window(self, p):
         v = self.vision
@@ -68,15 +81,29 @@ def toward(p, q):
     return p
 
 
+def phases(ep, steps, first):
+    """(find, gather, gather_bound) of an episode of `ep` that took `steps` steps and whose first
+    predator reached the prey after `first[0]` moves, the predators then on the cells `first[1]`."""
+    t, cells = first
+    return t, steps - t, max(manhattan(p, ep.prey) for p in cells)
+
+
 def play(ep, shared, delay=1):
     """Plays `search` (shared=False) or `shared`, where a predator learns what another saw
     `delay` steps later; returns (steps taken, success)."""
+    return play_traced(ep, shared, delay)[:2]
+
+
+def play_traced(ep, shared, delay=1):
+    """`play`, also returning (moves until the first predator is on the prey, the predators'
+    cells then; all the steps and the last cells when no predator got there)."""
     n = len(ep.starts)
     pos = list(ep.starts)
     on_prey = [False] * n
     cells = [(r, c) for r in range(ep.dim) for c in range(ep.dim)]
     seen_at = [{} for _ in range(n)]  # seen_at[a][cell]: the first step the cell was in a's window
     found = [NEVER] * n  # the first step at which the prey was in a's window
+    first = None
     for t in range(ep.max_steps):
         for a in range(n):
             w = ep.window(pos[a])
@@ -105,48 +132,76 @@ def play(ep, shared, delay=1):
             moves[a] = toward(pos[a], target)
         pos = moves
         on_prey = [p == ep.prey for p in pos]
+        if any(on_prey) and first is None:
+            first = (t + 1, list(pos))
         if all(on_prey):
-            return t + 1, True
-    return ep.max_steps, False
+            return t + 1, True, first
+    return ep.max_steps, False, first or (ep.max_steps, list(pos))
 
 
 def oracle(ep):
     """Every predator walks straight to the prey; returns (steps taken, success)."""
-    steps = max(manhattan(p, ep.prey) for p in ep.starts)
-    return (steps, True) if steps <= ep.max_steps else (ep.max_steps, False)
+    return oracle_traced(ep)[:2]
+
+
+def oracle_traced(ep):
+    """`oracle`, also returning (moves until the first predator is on the prey, the predators'
+    cells then), as `play_traced` does."""
+    dists = [manhattan(p, ep.prey) for p in ep.starts]
+    steps = max(dists)
+    t = min(min(dists), ep.max_steps)
+    cells = list(ep.starts)
+    for _ in range(t):
+        cells = [toward(p, ep.prey) for p in cells]
+    if steps > ep.max_steps:
+        return ep.max_steps, False, (t, cells)
+    return steps, True, (t, cells)
 
 
 def evaluate(files):
-    """{policy: [sum of steps taken, episodes succeeded]} over the replay files."""
-    out = {k: [0.0, 0] for k in POLICIES}
+    """{policy: [sums of steps taken, success, find, gather, gather_bound, gather - gather_bound
+    over the successful episodes]} over the replay files (see `phases`)."""
+    out = {k: [0.0] * 6 for k in POLICIES}
     for path in files:
         with open(path) as f:
             ep = Episode([json.loads(line) for line in f])
-        results = {"learnt": (ep.learnt_steps, ep.learnt_success), "search": play(ep, False),
-                   "shared": play(ep, True), "shared_same_step": play(ep, True, delay=0),
-                   "oracle": oracle(ep)}
-        for k, (steps, ok) in results.items():
-            out[k][0] += steps
-            out[k][1] += ok
+        results = {"learnt": (ep.learnt_steps, ep.learnt_success, ep.learnt_first),
+                   "search": play_traced(ep, False), "shared": play_traced(ep, True),
+                   "shared_same_step": play_traced(ep, True, delay=0),
+                   "oracle": oracle_traced(ep)}
+        for k, (steps, ok, first) in results.items():
+            find, gather, bound = phases(ep, steps, first)
+            for i, v in enumerate((steps, ok, find, gather, bound, (gather - bound) * ok)):
+                out[k][i] += v
     return out
 
 
+PHASES = ("find", "gather", "gather_bound", "gather_excess")
+
+
 def main():
-    args, files = parse_replay_args(__doc__, json_flag=True)
+    args, files = parse_replay_args(
+        __doc__, options=[(("--phases",), {"action": "store_true",
+                                          "help": "also the find and gather phases"})],
+        json_flag=True)
     try:
         res = evaluate(files)
     except (ValueError, KeyError) as e:
         sys.exit(f"{args.replays}: {e}")
     n = len(files)
+    cols = ("steps_taken", "success") + (PHASES if args.phases else ())
+    # gather_excess is a mean over the successful episodes, every other column over all.
+    means = {k: [v[i] / (max(v[1], 1) if c == "gather_excess" else n) for i, c in enumerate(cols)]
+             for k, v in res.items()}
     if args.json:
         print(json.dumps({"episodes": n, **{
-            k: {"steps_taken": v[0] / n, "success": v[1] / n} for k, v in res.items()}}))
+            k: dict(zip(cols, m)) for k, m in means.items()}}))
         return
     print(f"{n} episodes of {args.replays}")
-    print("| policy | steps taken | success % |")
-    print("|---|---|---|")
-    for k, (steps, ok) in res.items():
-        print(f"| {k} | {steps / n:.2f} | {100 * ok / n:.1f} |")
+    print("| policy | steps taken | success % |" + "".join(f" {c} |" for c in cols[2:]))
+    print("|---|---|---|" + "---|" * (len(cols) - 2))
+    for k, m in means.items():
+        print(f"| {k} | {m[0]:.2f} | {100 * m[1]:.1f} |" + "".join(f" {x:.2f} |" for x in m[2:]))
 
 
 if __name__ == "__main__":

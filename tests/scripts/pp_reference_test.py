@@ -17,15 +17,20 @@ sys.path.insert(0, os.path.dirname(SCRIPT))
 import pp_reference  # noqa: E402
 
 
-def rows(starts, prey, dim=3, vision=0, max_steps=20, learnt_steps=7.0, success=True):
+def rows(starts, prey, dim=3, vision=0, max_steps=20, learnt_steps=7.0, success=True,
+         trail=(), final=None):
+    """A replay whose step t >= 1 starts from the cells trail[t - 1] and whose last step ends on
+    `final` (default: the last cells given)."""
     head = {"schema": "tarmac-replay", "max_steps": max_steps,
             "env": {"name": "predator_prey", "params": {}},
             "scene": {"dim": dim, "vision": vision, "predators": len(starts), "prey": list(prey),
                       "prey_comm": False}}
-    step = {"t": 0, "agents": [{"pos": list(p)} for p in starts]}
+    cells = [starts, *trail]
+    steps = [{"t": t, "agents": [{"pos": list(p)} for p in c]} for t, c in enumerate(cells)]
     footer = {"footer": True, "success": success, "steps": int(learnt_steps),
-              "metrics": {"steps_taken": learnt_steps, "success": float(success)}}
-    return [head, step, footer]
+              "metrics": {"steps_taken": learnt_steps, "success": float(success)},
+              "final_positions": [list(p) for p in (final or cells[-1])]}
+    return [head, *steps, footer]
 
 
 def episode(*args, **kwargs):
@@ -60,6 +65,36 @@ class PredatorPreyReferenceTest(unittest.TestCase):
         self.assertEqual(pp_reference.play(ep, True, delay=0), (4, True))
         self.assertEqual(pp_reference.oracle(ep), (4, True))
 
+    def test_phases_of_the_scripted_policies(self):
+        # The episode above. Shared: A is on the prey after 4 moves with B on (1,1), 2 moves
+        # away, which B then walks: find 4, gather 2, bound 2. Same step: both arrive at move 4.
+        # Search: A arrives at move 6 with B on (2,2) (its walk above), 2 moves from the prey.
+        # Oracle: A arrives after 2 moves, B then on (2,2) after moving down twice.
+        ep = episode([(0, 0), (0, 2)], (2, 0))
+        for (steps, _, first), want in [
+                (pp_reference.play_traced(ep, True), (4, 2, 2)),
+                (pp_reference.play_traced(ep, True, delay=0), (4, 0, 0)),
+                (pp_reference.play_traced(ep, False), (6, 2, 2)),
+                (pp_reference.oracle_traced(ep), (2, 2, 2))]:
+            self.assertEqual(pp_reference.phases(ep, steps, first), want)
+        # Nobody arrives in 3 moves: every step is the search, none is left to gather, and the
+        # predator ends on (1,2) (the sweep of the first test), 1 move from the prey.
+        ep = episode([(0, 0)], (2, 2), max_steps=3)
+        steps, ok, first = pp_reference.play_traced(ep, False)
+        self.assertEqual((steps, ok, pp_reference.phases(ep, steps, first)), (3, False, (3, 0, 1)))
+
+    def test_phases_of_the_learnt_policy(self):
+        # A is on the prey (2,0) after 2 moves, B then on (0,0), 2 moves away; the episode ends
+        # after 5: find 2, gather 3, one step more than the bound of 2.
+        ep = episode([(0, 0), (0, 2)], (2, 0), learnt_steps=5.0,
+                     trail=[[(1, 0), (0, 1)], [(2, 0), (0, 0)], [(2, 0), (1, 0)],
+                            [(2, 0), (1, 1)]], final=[(2, 0), (2, 0)])
+        self.assertEqual(ep.learnt_first, (2, [(2, 0), (0, 0)]))
+        self.assertEqual(pp_reference.phases(ep, 5.0, ep.learnt_first), (2, 3.0, 2))
+        # Everyone arrives on the last move, which has no step row of its own: the footer's cells.
+        ep = episode([(1, 0)], (2, 0), learnt_steps=1.0, final=[(2, 0)])
+        self.assertEqual(ep.learnt_first, (1, [(2, 0)]))
+
     def test_vision_one_sees_the_neighbours(self):
         # On 5x5 with vision 1 the prey at (1,1) is in view from (0,0): down, then right.
         ep = episode([(0, 0)], (1, 1), dim=5, vision=1)
@@ -82,6 +117,27 @@ class PredatorPreyReferenceTest(unittest.TestCase):
         self.assertEqual(res["shared"], {"steps_taken": 7.0, "success": 1.0})
         self.assertEqual(res["shared_same_step"], {"steps_taken": 6.0, "success": 1.0})
         self.assertEqual(res["oracle"], {"steps_taken": 4.0, "success": 1.0})
+        # The learnt policy's phases of the episode of test_phases_of_the_learnt_policy, and of
+        # the same start failed: B never reaches the prey, so its gather of 18 is cut by the
+        # limit and left out of gather_excess, the mean over successful episodes.
+        trail = [[(1, 0), (0, 1)], [(2, 0), (0, 0)]]
+        with tempfile.TemporaryDirectory() as d:
+            for k, r in enumerate([
+                    rows([(0, 0), (0, 2)], (2, 0), learnt_steps=5.0, trail=trail,
+                         final=[(2, 0), (2, 0)]),
+                    rows([(0, 0), (0, 2)], (2, 0), learnt_steps=20.0, success=False,
+                         trail=trail, final=[(2, 0), (0, 0)])]):
+                with open(os.path.join(d, f"episode_{k:04d}.jsonl"), "w") as f:
+                    f.write("".join(json.dumps(x) + "\n" for x in r))
+            out = subprocess.run([sys.executable, SCRIPT, d, "--json", "--phases"], check=True,
+                                 capture_output=True, text=True).stdout
+        res = json.loads(out)
+        self.assertEqual(res["learnt"], {"steps_taken": 12.5, "success": 0.5, "find": 2.0,
+                                         "gather": 10.5, "gather_bound": 2.0,
+                                         "gather_excess": 1.0})
+        self.assertEqual(res["shared"], {"steps_taken": 6.0, "success": 1.0, "find": 4.0,
+                                         "gather": 2.0, "gather_bound": 2.0,
+                                         "gather_excess": 0.0})
 
     def test_rejects_other_replays(self):
         r = rows([(0, 0)], (2, 2))
