@@ -16,8 +16,10 @@ plus a lower bound on the rest (a cell still unseen at step t costs at least
 t + max_i dist(p_i(t), q)), and prints, per episode start, the expected steps of the best plan it
 found beside those of `pp_reference.py`'s greedy `shared_same_step` search (the same messages,
 each predator taking the nearest unclaimed unseen cell) and the `oracle`, all as expectations
-over the prey cell. The beam search finds a good plan, not a proven best one: a wider beam can
-only lower the figure (up to ties), so it is an upper bound on the best achievable expectation.
+over the prey cell. The beam search finds a good plan, not a proven best one: each figure is the
+expectation of a plan that exists, so it is an upper bound on the best achievable one. A wider
+beam usually finds a better plan (measured: results/predator_prey.md), but beam search does not
+promise it.
 Vision 0 only (each predator sees its own cell), as the easy preset.
 """
 import json

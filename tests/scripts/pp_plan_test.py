@@ -34,7 +34,7 @@ class PredatorPreyPlanTest(unittest.TestCase):
         got = pp_plan.plan(grid, starts, beam=2000, max_steps=20)
         oracle = sum(max(grid.dist[p][q] for p in starts) for q in range(9) if q not in starts) / 7
         self.assertGreaterEqual(got, oracle)
-        # A wider beam never does worse (the beam of 1 is the plan of lowest bound each step).
+        # Here the wide beam does no worse than a beam of 1 (the plan of lowest bound each step).
         self.assertLessEqual(got, pp_plan.plan(grid, starts, beam=1, max_steps=20))
 
     def test_two_predators_keep_together(self):
