@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Hand-written reference policies for Predator-Prey, on the episodes of a directory of replays.
 
-Usage: scripts/pp_reference.py REPLAY_DIR [--phases] [--json]   (from `tarmac replay` of a predator_prey model)
+Usage: scripts/pp_reference.py REPLAY_DIR [--phases] [--gates] [--json]   (from `tarmac replay` of a predator_prey model)
 
 How few steps can a policy take in these episodes? The script plays three scripted policies from
 each replay's prey cell and predator starts, with the environment's rules (moves of one cell,
@@ -23,6 +23,9 @@ ends; `gather_bound` is the least `gather` the predators' cells at that moment a
 Manhattan distance from a predator to the prey). `gather_excess`, the mean of `gather -
 gather_bound` over the successful episodes, is the time lost after the prey is found, which
 perfect same-step messages bring to 0 (a failed episode's gather is cut by the step limit).
+`--gates` adds the learnt policy's open gates by role: the fraction of the step rows in which a
+living predator's gate was open, and the same for the prey when it takes part in communication
+(`env.prey_comm`, the last agent slot); "-" (null in JSON) where the replays record no gates.
 Walking to a cell moves along the rows first, then along the columns; ties between cells go to
 the lowest index (row-major). The learnt policy's figures are the replays' own (`learnt`).
 """
@@ -58,6 +61,14 @@ class Episode:
         n = int(scene["predators"])
         trail = [[tuple(a["pos"]) for a in r["agents"][:n]] for r in rows if "t" in r]
         trail.append([tuple(p) for p in footer["final_positions"][:n]])
+        # Open gates and gate decisions by role, over the step rows (replays of gated models only).
+        self.gates = {"predators": [0, 0], "prey": [0, 0]}
+        for r in rows:
+            for i, a in enumerate(r.get("agents", []) if "t" in r else []):
+                if a.get("alive", True) and "gate_open" in a:
+                    role = self.gates["prey" if i >= n else "predators"]
+                    role[0] += bool(a["gate_open"])
+                    role[1] += 1
         self.learnt_first = next(
             ((min(t, int(self.learnt_steps)), cells) for t, cells in enumerate(trail)
              if self.prey in cells), (int(self.learnt_steps), trail[-1]))
@@ -158,13 +169,19 @@ def oracle_traced(ep):
     return steps, True, (t, cells)
 
 
-def evaluate(files):
+def evaluate(files, gates=None):
     """{policy: [sums of steps taken, success, find, gather, gather_bound, gather - gather_bound
-    over the successful episodes]} over the replay files (see `phases`)."""
+    over the successful episodes]} over the replay files (see `phases`). A `gates` dict, if
+    given, receives the learnt policy's [open, decisions] counts per role (Episode.gates)."""
     out = {k: [0.0] * 6 for k in POLICIES}
     for path in files:
         with open(path) as f:
             ep = Episode([json.loads(line) for line in f])
+        if gates is not None:
+            for role, (opened, total) in ep.gates.items():
+                gates.setdefault(role, [0, 0])
+                gates[role][0] += opened
+                gates[role][1] += total
         results = {"learnt": (ep.learnt_steps, ep.learnt_success, ep.learnt_first),
                    "search": play_traced(ep, False), "shared": play_traced(ep, True),
                    "shared_same_step": play_traced(ep, True, delay=0),
@@ -182,10 +199,13 @@ PHASES = ("find", "gather", "gather_bound", "gather_excess")
 def main():
     args, files = parse_replay_args(
         __doc__, options=[(("--phases",), {"action": "store_true",
-                                          "help": "also the find and gather phases"})],
+                                          "help": "also the find and gather phases"}),
+                          (("--gates",), {"action": "store_true",
+                                          "help": "also the learnt policy's open gates by role"})],
         json_flag=True)
+    gates = {}
     try:
-        res = evaluate(files)
+        res = evaluate(files, gates)
     except (ValueError, KeyError) as e:
         sys.exit(f"{args.replays}: {e}")
     n = len(files)
@@ -193,15 +213,20 @@ def main():
     # gather_excess is a mean over the successful episodes, every other column over all.
     means = {k: [v[i] / (max(v[1], 1) if c == "gather_excess" else n) for i, c in enumerate(cols)]
              for k, v in res.items()}
+    open_frac = {role: (o / t if t else None) for role, (o, t) in gates.items()}
     if args.json:
+        extra = {"learnt_gates_open": open_frac} if args.gates else {}
         print(json.dumps({"episodes": n, **{
-            k: dict(zip(cols, m)) for k, m in means.items()}}))
+            k: dict(zip(cols, m)) for k, m in means.items()}, **extra}))
         return
     print(f"{n} episodes of {args.replays}")
     print("| policy | steps taken | success % |" + "".join(f" {c} |" for c in cols[2:]))
     print("|---|---|---|" + "---|" * (len(cols) - 2))
     for k, m in means.items():
         print(f"| {k} | {m[0]:.2f} | {100 * m[1]:.1f} |" + "".join(f" {x:.2f} |" for x in m[2:]))
+    if args.gates:
+        print("\nlearnt policy, gates open: " + ", ".join(
+            f"{role} " + ("-" if f is None else f"{100 * f:.1f}%") for role, f in open_frac.items()))
 
 
 if __name__ == "__main__":

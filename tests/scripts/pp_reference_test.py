@@ -139,6 +139,32 @@ class PredatorPreyReferenceTest(unittest.TestCase):
                                          "gather": 2.0, "gather_bound": 2.0,
                                          "gather_excess": 0.0})
 
+    def test_gates_by_role(self):
+        # Two predators and a prey slot over three step rows: predator A open at t = 0, 1, 2,
+        # predator B open at t = 0 only and dead (left out) at t = 2, the prey open at t = 1 only.
+        r = rows([(0, 0), (0, 2)], (2, 0), trail=[[(1, 0), (0, 1)], [(2, 0), (0, 0)]])
+        opened = {0: (True, True, True), 1: (True, False, False), 2: (False, True, False)}
+        for step in (x for x in r if "t" in x):
+            t = step["t"]
+            step["agents"].append({"pos": [2, 0], "goal": "prey"})
+            for i, a in enumerate(step["agents"]):
+                a["gate_open"] = opened[i][t]
+                a["alive"] = not (i == 1 and t == 2)
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "episode_0000.jsonl"), "w") as f:
+                f.write("".join(json.dumps(x) + "\n" for x in r))
+            with open(os.path.join(d, "episode_0001.jsonl"), "w") as f:  # no gates recorded
+                f.write("".join(json.dumps(x) + "\n" for x in rows([(0, 0)], (2, 2))))
+            res = json.loads(subprocess.run([sys.executable, SCRIPT, d, "--json", "--gates"],
+                                            check=True, capture_output=True, text=True).stdout)
+            text = subprocess.run([sys.executable, SCRIPT, d, "--gates"], check=True,
+                                  capture_output=True, text=True).stdout
+        # Predators: 4 open of 5 living decisions; the prey: 1 of 3.
+        self.assertEqual(res["learnt_gates_open"], {"predators": 0.8, "prey": 1 / 3})
+        self.assertIn("gates open: predators 80.0%, prey 33.3%", text)
+        ep = episode([(0, 0)], (2, 2))
+        self.assertEqual(ep.gates, {"predators": [0, 0], "prey": [0, 0]})
+
     def test_rejects_other_replays(self):
         r = rows([(0, 0)], (2, 2))
         r[0]["env"]["name"] = "shapes"
