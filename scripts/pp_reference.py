@@ -63,8 +63,8 @@ class Episode:
         trail.append([tuple(p) for p in footer["final_positions"][:n]])
         # Open gates and gate decisions by role, over the step rows (replays of gated models only).
         self.gates = {"predators": [0, 0], "prey": [0, 0]}
-        for r in rows:
-            for i, a in enumerate(r.get("agents", []) if "t" in r else []):
+        for r in (r for r in rows if "t" in r):
+            for i, a in enumerate(r["agents"]):
                 if a.get("alive", True) and "gate_open" in a:
                     role = self.gates["prey" if i >= n else "predators"]
                     role[0] += bool(a["gate_open"])
@@ -178,10 +178,8 @@ def evaluate(files, gates=None):
         with open(path) as f:
             ep = Episode([json.loads(line) for line in f])
         if gates is not None:
-            for role, (opened, total) in ep.gates.items():
-                gates.setdefault(role, [0, 0])
-                gates[role][0] += opened
-                gates[role][1] += total
+            for role, counts in ep.gates.items():
+                gates[role] = [g + c for g, c in zip(gates.get(role, (0, 0)), counts)]
         results = {"learnt": (ep.learnt_steps, ep.learnt_success, ep.learnt_first),
                    "search": play_traced(ep, False), "shared": play_traced(ep, True),
                    "shared_same_step": play_traced(ep, True, delay=0),
