@@ -455,6 +455,58 @@ TEST(Determinism, FreshRunReplacesPreviousRun) {
   EXPECT_FALSE(fs::exists(run + "/checkpoint.pt"));
 }
 
+// train.init_from starts a new run from a trained model's weights: with a
+// learning rate of 0 nothing moves them, so the run ends on the source's
+// weights and evaluation, which a run from fresh weights does not.
+TEST(Determinism, InitFromStartsFromTheSourceWeights) {
+  ScratchDir dir;
+  const std::string source = dir.Sub("source");
+  train(TinyConfig(), source);
+  const std::string tuned = dir.Sub("tuned");
+  train(TinyConfig({"train.lr=0", "seed=8", "train.updates=4",
+                    "train.init_from=" + source + "/checkpoint.pt"}),
+        tuned);
+  EXPECT_TRUE(same_parameters(source, tuned));
+  EXPECT_EQ(ReadFile(source + "/final_eval.json"),
+            ReadFile(tuned + "/final_eval.json"));
+  EXPECT_EQ(read_checkpoint_meta(tuned + "/checkpoint.pt").update, 4);
+  const std::string fresh = dir.Sub("fresh");
+  train(TinyConfig({"train.lr=0", "seed=8", "train.updates=4"}), fresh);
+  EXPECT_FALSE(same_parameters(source, fresh));
+  // Resuming the tuned run does not load the source again.
+  resume(tuned);
+  EXPECT_TRUE(same_parameters(source, tuned));
+}
+
+// A bad train.init_from is refused before the run's directory changes.
+TEST(Determinism, InitFromErrorsNameTheProblemAndKeepTheRun) {
+  ScratchDir dir;
+  const std::string run = dir.Sub("run");
+  train(TinyConfig(), run);
+  const std::string ckpt = ReadFile(run + "/checkpoint.pt");
+  const std::string eval = ReadFile(run + "/final_eval.json");
+  auto start = [&](const std::vector<std::string>& overrides) {
+    Trainer trainer(TinyConfig(overrides), run, /*resume=*/false,
+                    /*progress=*/false);
+  };
+  EXPECT_TRUE(testing_util::Contains(
+      testing_util::InputErrorMessage(
+          [&] { start({"train.init_from=" + run + "/checkpoint.pt"}); }),
+      "is this run's own checkpoint"));
+  EXPECT_TRUE(testing_util::Contains(
+      testing_util::InputErrorMessage(
+          [&] { start({"train.init_from=" + dir.Sub("none") + "/x.pt"}); }),
+      "x.pt' does not exist"));
+  const std::string other = dir.Sub("other");
+  train(TinyConfig({"model.hidden=24", "eval.episodes=0"}), other);
+  EXPECT_TRUE(testing_util::Contains(
+      testing_util::InputErrorMessage(
+          [&] { start({"train.init_from=" + other + "/checkpoint.pt"}); }),
+      "does not match the model of its config: parameter"));
+  EXPECT_EQ(ReadFile(run + "/checkpoint.pt"), ckpt);
+  EXPECT_EQ(ReadFile(run + "/final_eval.json"), eval);
+}
+
 class EvaluationTest : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -1,11 +1,13 @@
 #include "tarmac/train/checkpoint.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "tarmac/util/params.h"
 
@@ -182,6 +184,17 @@ void load_checkpoint(const std::string& path, Policy& policy,
   torch::serialize::InputArchive archive;
   open_archive(path, &archive);
   load_state(archive, path, policy, optimizer);
+}
+
+bool load_initial_weights(const std::string& path, Policy& policy,
+                          torch::optim::Optimizer* optimizer) {
+  torch::serialize::InputArchive archive;
+  open_archive(path, &archive);
+  const std::vector<std::string> keys = archive.keys();
+  const bool has_optimizer =
+      std::find(keys.begin(), keys.end(), "optimizer") != keys.end();
+  load_state(archive, path, policy, has_optimizer ? optimizer : nullptr);
+  return has_optimizer && optimizer != nullptr;
 }
 
 void load_checkpoint_bytes(const std::string& bytes, const std::string& origin,

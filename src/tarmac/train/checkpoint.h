@@ -46,6 +46,13 @@ CheckpointMeta read_checkpoint_meta_bytes(const std::string& bytes,
 void load_checkpoint(const std::string& path, Policy& policy,
                      torch::optim::Optimizer* optimizer);
 
+// Loads the parameters of the checkpoint at `path` into `policy`, and its
+// optimizer state into `optimizer` when it has one (a shipped model may not);
+// returns whether it had one. How a run starts from a trained model
+// (train.init_from). Throws InputError as load_checkpoint() does.
+bool load_initial_weights(const std::string& path, Policy& policy,
+                          torch::optim::Optimizer* optimizer);
+
 // load_checkpoint() on checkpoint bytes; `origin` names them in errors.
 void load_checkpoint_bytes(const std::string& bytes, const std::string& origin,
                            Policy& policy, torch::optim::Optimizer* optimizer);

@@ -128,6 +128,10 @@ std::vector<ParamDef> main_defs() {
        "open and not trained, so the messages become useful before an agent "
        "can learn to close its gate",
        0, kMaxInt},
+      {"train.init_from", T::kString, "",
+       "checkpoint whose weights (and optimizer state, if it has one) start "
+       "this run, to go on training a trained model with a schedule of its "
+       "own; its model must have the same parameters (empty: fresh weights)"},
       {"train.bptt", T::kInt, "0",
        "truncated BPTT length in steps (0: whole episode)", 0, kMaxInt},
       {"train.shards", T::kInt, "2",

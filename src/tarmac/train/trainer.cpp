@@ -216,6 +216,9 @@ std::string Trainer::start_root(int threads) {
     if (config_.get_int("train.updates") != old_updates)
       record_updates_change(old_updates);
   } else {
+    // Before anything in the directory changes, so a bad source costs nothing.
+    const std::string init = config_.get_string("train.init_from");
+    if (!init.empty()) start_from_weights(init, ckpt);
     std::filesystem::create_directories(out_dir_);
     // A fresh run replaces a previous one: a stale checkpoint could otherwise
     // be resumed against the new metrics, and a stale evaluation would describe
@@ -245,6 +248,32 @@ std::string Trainer::start_root(int threads) {
   meta.env_steps = env_steps_;
   meta.config_yaml = config_.to_yaml();
   return checkpoint_bytes(policy_, optimizer_.get(), meta);
+}
+
+void Trainer::start_from_weights(const std::string& source,
+                                 const std::string& own_checkpoint) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(own_checkpoint) &&
+      fs::equivalent(source, own_checkpoint, ec)) {
+    // A fresh run deletes its directory's checkpoint, which would lose the
+    // source.
+    throw InputError("train.init_from '" + source +
+                     "' is this run's own checkpoint, which a fresh run "
+                     "replaces; copy it elsewhere, or continue the run with "
+                     "--resume");
+  }
+  bool with_optimizer = false;
+  try {
+    with_optimizer = load_initial_weights(source, policy_, optimizer_.get());
+  } catch (const InputError& e) {
+    throw InputError(std::string("train.init_from: ") + e.what() +
+                     " (this run's model must have the same parameters)");
+  }
+  if (progress_) {
+    std::fprintf(stderr, "[train] weights%s from %s\n",
+                 with_optimizer ? " and optimizer state" : "", source.c_str());
+  }
 }
 
 void Trainer::check_updates_change(int64_t at_update) {

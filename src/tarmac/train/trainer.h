@@ -123,6 +123,11 @@ class Trainer {
   // Other ranks: takes config, position and weights from rank 0's `state`;
   // `own` is this rank's config, compared with rank 0's unless resuming.
   void start_peer(const std::string& state, const Config& own, int threads);
+  // A fresh run with train.init_from: loads the weights (and optimizer state,
+  // if any) of checkpoint `source` into the built policy; throws InputError
+  // when `source` is `own_checkpoint`, which the fresh run would delete.
+  void start_from_weights(const std::string& source,
+                          const std::string& own_checkpoint);
   // Sets train.updates in config_ to resume_updates_ for a run resumed at
   // `at_update` (see RunOptions::resume_updates); throws InputError, before any
   // file is touched, when that is refused.
