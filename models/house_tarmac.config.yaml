@@ -1,4 +1,4 @@
-seed: 1
+seed: 3
 env:
   name: house
   num_agents: 4
@@ -22,6 +22,7 @@ env:
 model:
   comm: tarmac
   hidden: 128
+  rnn: gru
   key_dim: 16
   value_dim: 32
   rounds: 1
@@ -50,6 +51,7 @@ train:
   normalize_advantages: true
   max_grad_norm: 0.5
   gate_warmup: 0
+  init_from: ""
   bptt: 0
   shards: 2
   threads: 1
