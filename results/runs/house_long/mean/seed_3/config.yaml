@@ -1,0 +1,64 @@
+seed: 3
+env:
+  name: house
+  num_agents: 4
+  max_steps: 500
+  goal: fireplace
+  width: 32
+  height: 32
+  hfov: 60
+  depth: false
+  show_agents: false
+  reward_scale: 1.0
+  arrival_bonus: 5.0
+  arrive_dist: 0.5
+  agent_radius: 0.15
+  extra_doors: 2
+  max_objects: 3
+  spawn_dist_min: 2
+  curr_start: 13
+  curr_end: 113
+  fixed_house: 0
+model:
+  comm: mean
+  hidden: 128
+  rnn: gru
+  key_dim: 16
+  value_dim: 32
+  rounds: 1
+  round_timing: next_step
+  critic_hidden: 128
+  gate: both
+  encoder: conv
+  image: 32x32x3
+  conv_layers: 16:4:2,32:3:2,32:3:2
+train:
+  algo: a2c
+  mean_ratio: 0
+  team_reward: false
+  num_envs: 16
+  updates: 1500
+  lr: 0.0007
+  lr_final: -1
+  rmsprop_alpha: 0.99
+  rmsprop_eps: 1e-05
+  gamma: 0.99
+  entropy_coef: 0.01
+  entropy_coef_final: -1
+  value_coef: 0.5
+  critic_detach: true
+  gae_lambda: 1
+  normalize_advantages: true
+  max_grad_norm: 0.5
+  gate_warmup: 0
+  init_from: ""
+  bptt: 0
+  shards: 2
+  threads: 1
+  log_interval: 10
+  checkpoint_interval: 10
+eval:
+  episodes: 1000
+  seed: 1000003
+  num_envs: 20
+  greedy: false
