@@ -2,10 +2,13 @@
 # experiments/pp_hard_long_warm.yaml (7200 updates, the rate falling linearly from 1e-3 to 1e-4,
 # the gates held open and untrained for the first 3600 updates), so that the hard column has one
 # schedule for every method, as the easy and medium ones do. Until these runs the hard 1-round
-# and CommNet cells came from the shorter recipe of experiments/pp_hard_warm.yaml (1800 updates,
-# a warm-up of 900, a constant rate: 77.31 ± 1.35 and 79.93 ± 0.02 steps; paper 41.67 and 76.5).
-# CommNet has no gates: for it only the budget and the rate schedule change. 1-2 s per update on
-# one core (2-4 hours per run), resumable: commit a stopped run's checkpoint.
+# and CommNet cells came from Table 5 (experiments/pp_table5.yaml: 450 updates at a constant
+# rate, no gate warm-up: 77.31 ± 1.35 and 79.93 ± 0.02 steps; paper 41.67 and 76.5).
+# CommNet has no gates: for it only the budget and the rate schedule change. Session 26's
+# machine, two runs at once: 0.7 s per update for 1-round, 0.86 s for CommNet (1.4-1.7 hours
+# per run), resumable: commit a stopped run's checkpoint.
+# Result, seed 1 (session 26): 1-round 58.13 steps (results/predator_prey.md, "The other hard
+# methods with the same recipe").
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_long_warm_others.yaml
 #   python3 scripts/pp_table.py results/runs/pp_hard_long_warm_others
