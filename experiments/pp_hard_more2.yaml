@@ -1,0 +1,21 @@
+# Predator-Prey hard, IC3Net + TarMAC 2-round: does the gain of experiments/pp_hard_more.yaml
+# (45.90 -> 43.06 steps over 3600 more updates, most of it in the search for the prey, the
+# training steps still falling at its end: 43.19, 42.08, 42.19 over its last three 600-update
+# windows) go on? A new run starts from that run's final weights and optimizer state
+# (models/pp_hard_ic3net_tarmac2_more.pt, the checkpoint of
+# results/runs/pp_hard_more/hard_ic3net_tarmac2_more/seed_1) and trains 7200 updates more
+# (about 20M environment steps) at the same constant rate (1e-4), its gates trained throughout.
+# With it the model has seen about 65M environment steps; IC3Net's README recipe for hard is
+# about 160M (2000 epochs x 10 updates x 16 processes x 500 steps).
+# Resumable (commit its checkpoint with git add -f before stopping).
+# Run from the repository root:
+#   ./build/tarmac sweep --spec experiments/pp_hard_more2.yaml
+#   python3 scripts/pp_windows.py --window 600 --gates-from 0 results/runs/pp_hard_more2/hard_ic3net_tarmac2_more2/seed_1
+out: results/runs/pp_hard_more2
+jobs: 1
+order: configs
+seeds: [1]
+runs:
+  - name: hard_ic3net_tarmac2_more2
+    config: configs/pp/hard_ic3net_tarmac2.yaml
+    overrides: [train.init_from=models/pp_hard_ic3net_tarmac2_more.pt, train.updates=7200, train.gate_warmup=0, train.lr=0.0001, train.lr_final=-1, train.log_interval=50, train.checkpoint_interval=50]
