@@ -7,8 +7,9 @@
 # CommNet has no gates: for it only the budget and the rate schedule change. Session 26's
 # machine, two runs at once: 0.7 s per update for 1-round, 0.86 s for CommNet (1.4-1.7 hours
 # per run), resumable: commit a stopped run's checkpoint.
-# Results (sessions 26-27): 1-round 60.38 ± 8.30 steps over 3 seeds (58.13, 47.26, 75.75);
-# CommNet seeds 1-2 79.55 and 78.17 (results/predator_prey.md, "The other hard methods with the same recipe").
+# Results (sessions 26-28): 1-round 60.38 ± 8.30 steps over 3 seeds (58.13, 47.26, 75.75);
+# CommNet 78.97 ± 0.41 over 3 seeds (79.55, 78.17, 79.20) (results/predator_prey.md, "The other
+# hard methods with the same recipe"; the spec's report: results/pp_hard_long_warm_others/).
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_long_warm_others.yaml
 #   python3 scripts/pp_table.py results/runs/pp_hard_long_warm_others
