@@ -7,7 +7,11 @@
 # (about 20M environment steps) at the same constant rate (1e-4), its gates trained throughout.
 # With it the model has seen about 65M environment steps; IC3Net's README recipe for hard is
 # about 160M (2000 epochs x 10 updates x 16 processes x 500 steps).
-# Resumable (commit its checkpoint with git add -f before stopping).
+# Resumable (commit its checkpoint with git add -f before stopping). 6740 s of one core beside a
+# second run.
+# Result (session 28): 42.74 steps (79.2% success; 76.10 with its messages zeroed, 76.63
+# shuffled), 0.32 fewer than its start; 40.57 and 42.13 on evaluation seeds 11 and 12, against
+# 43.03 and 42.28 (results/predator_prey.md, "7200 updates more again, and seed 3 3600 updates more").
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_more2.yaml
 #   python3 scripts/pp_windows.py --window 600 --gates-from 0 results/runs/pp_hard_more2/hard_ic3net_tarmac2_more2/seed_1
