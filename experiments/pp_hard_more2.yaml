@@ -1,11 +1,11 @@
 # Predator-Prey hard, IC3Net + TarMAC 2-round: does the gain of experiments/pp_hard_more.yaml
-# (45.90 -> 43.06 steps over 3600 more updates, most of it in the search for the prey, the
-# training steps still falling at its end: 43.19, 42.08, 42.19 over its last three 600-update
-# windows) go on? A new run starts from that run's final weights and optimizer state
+# (45.90 -> 43.06 steps over 3600 more updates, most of it in the search for the prey; training
+# steps 43.19, 42.08, 42.19 over its last three 600-update windows against 45.10 in its first)
+# go on? A new run starts from that run's final weights and optimizer state
 # (models/pp_hard_ic3net_tarmac2_more.pt, the checkpoint of
 # results/runs/pp_hard_more/hard_ic3net_tarmac2_more/seed_1) and trains 7200 updates more
 # (about 20M environment steps) at the same constant rate (1e-4), its gates trained throughout.
-# With it the model has seen about 65M environment steps; IC3Net's README recipe for hard is
+# With it the model has seen about 56.5M environment steps; IC3Net's README recipe for hard is
 # about 160M (2000 epochs x 10 updates x 16 processes x 500 steps).
 # Resumable (commit its checkpoint with git add -f before stopping). 6740 s of one core beside a
 # second run.
