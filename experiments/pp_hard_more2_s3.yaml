@@ -3,7 +3,8 @@
 # constant 1e-4, its last two 600-update windows its lowest (46.14, 46.04 training steps). This
 # run starts from that run's final checkpoint (committed with git add -f as its starting point)
 # and trains 7200 updates more at the same rate, as pp_hard_more2 did for seed 1 (43.06 -> 42.74).
-# About 0.5 s per update alone with --threads 2, 1 s beside a second run; resumable (commit its
+# About 0.4 s per update alone with --threads 2 (4450 updates in 31 min, session 28), 1 s beside
+# a second run; resumable (commit its
 # checkpoint with git add -f before stopping).
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_more2_s3.yaml
