@@ -3,7 +3,8 @@
 # and it is the starting point of the continuation of seed 2 (experiments/pp_hard_more_s2.yaml),
 # as the committed checkpoints of seeds 1 and 3 were of theirs. Training is deterministic, so this
 # run must end with the same final evaluation as results/runs/pp_hard_long_warm/hard_ic3net_tarmac2/seed_2;
-# diff the two final_eval.json files to check it. 1.6-1.9 hours of one core; resumable (commit its
+# diff the two final_eval.json files to check it. About 1.1 s per update on one thread beside a
+# second run (2.2 h); the original run logged 14215 s over sessions 21-23. Resumable (commit its
 # checkpoint with git add -f before stopping).
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_long_warm_s2.yaml
