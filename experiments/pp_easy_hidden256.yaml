@@ -3,7 +3,10 @@
 # updates) with a model twice as wide as the paper's: hidden 256 instead of 128, the key and value
 # sizes unchanged. pp_easy_long takes 8.77 +- 0.12 steps over 3 seeds (paper 7.24), and its time is
 # lost in the search for the prey (results/predator_prey.md, "Where the easy steps go"); this asks
-# whether a larger model searches better. Resumable. Run from the repository root:
+# whether a larger model searches better. Result (session 29): 9.05 and 8.88 steps on seeds 1 and
+# 2 against 8.58 and 8.75 for pp_easy_long, so no gain (results/predator_prey.md, "A model twice
+# as wide on easy"); seed 3 not run yet. About 0.21 s per update on one thread beside a
+# second run (35 min per seed). Resumable. Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_easy_hidden256.yaml
 #   python3 scripts/pp_table.py results/runs/pp_easy_hidden256
 out: results/runs/pp_easy_hidden256
