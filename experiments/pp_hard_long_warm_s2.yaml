@@ -6,6 +6,9 @@
 # diff the two final_eval.json files to check it. About 1.1 s per update on one thread beside a
 # second run (2.2 h); the original run logged 14215 s over sessions 21-23. Resumable (commit its
 # checkpoint with git add -f before stopping).
+# Result (session 29, a fresh machine, resumed once at update 2050 with --threads 2 after 1): its
+# final_eval.json is byte for byte the original's (45.583 steps) and every metrics.csv row matches
+# but the wall-clock columns; its checkpoint is committed (git add -f) for pp_hard_more_s2.
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_long_warm_s2.yaml
 #   diff results/runs/pp_hard_long_warm/hard_ic3net_tarmac2/seed_2/final_eval.json \
