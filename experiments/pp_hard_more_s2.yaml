@@ -6,6 +6,8 @@
 # seeds 1 (45.90 -> 43.06 -> 42.74) and 3 (51.47 -> 47.08 -> 40.88).
 # About 0.4 s per update alone with --threads 2, 1 s beside a second run; resumable (commit its
 # checkpoint with git add -f before stopping).
+# Result (session 29): 44.47 steps (73.5% success; 73.95 zeroed, 76.77 shuffled), from 45.58;
+# 1416 s alone with --threads 2. Its checkpoint is committed (git add -f) for pp_hard_more2_s2.
 # Run from the repository root, after pp_hard_long_warm_s2 has finished:
 #   ./build/tarmac sweep --spec experiments/pp_hard_more_s2.yaml
 #   python3 scripts/pp_windows.py --window 600 --gates-from 0 results/runs/pp_hard_more_s2/hard_ic3net_tarmac2_more/seed_2
