@@ -3,9 +3,9 @@
 # updates) with a model twice as wide as the paper's: hidden 256 instead of 128, the key and value
 # sizes unchanged. pp_easy_long takes 8.77 +- 0.12 steps over 3 seeds (paper 7.24), and its time is
 # lost in the search for the prey (results/predator_prey.md, "Where the easy steps go"); this asks
-# whether a larger model searches better. Result (session 29): 9.05 and 8.88 steps on seeds 1 and
-# 2 against 8.58 and 8.75 for pp_easy_long, so no gain (results/predator_prey.md, "A model twice
-# as wide on easy"); seed 3 not run yet. About 0.21 s per update on one thread beside a
+# whether a larger model searches better. Result (sessions 29-30): 9.05, 8.88 and 8.77 steps on
+# seeds 1-3 (8.90 +- 0.08) against 8.58, 8.75 and 8.99 for pp_easy_long (8.77 +- 0.12), so no
+# gain (results/predator_prey.md, "A model twice as wide on easy"). About 0.21 s per update on one thread beside a
 # second run (35 min per seed). Resumable. Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_easy_hidden256.yaml
 #   python3 scripts/pp_table.py results/runs/pp_easy_hidden256
