@@ -5,7 +5,7 @@
 # and trains 7200 updates more at the same rate, as pp_hard_more2 did for seed 1 (43.06 -> 42.74).
 # Result (sessions 28-29): 40.88 steps (92.7% success; 39.74 and 40.09 on evaluation seeds 11 and
 # 12), shipped as models/pp_hard_ic3net_tarmac2_more2_s3.pt (results/predator_prey.md, "7200
-# updates more again, for seeds 1 and 3").
+# updates more again, for seeds 1, 2 and 3").
 # About 0.4 s per update alone with --threads 2 (4450 updates in 31 min, session 28), 1 s beside
 # a second run; resumable (commit its
 # checkpoint with git add -f before stopping).

@@ -7,7 +7,7 @@
 # About 1 s per update on one core beside a second run: 1 hour, resumable.
 # Result (session 28): 47.08 steps (63.2% success; 74.18 with its messages zeroed, 77.32
 # shuffled), 4.39 fewer than its start (results/predator_prey.md, "7200 updates more again, for
-# seeds 1 and 3").
+# seeds 1, 2 and 3").
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_more_s3.yaml
 #   python3 scripts/pp_windows.py --window 600 --gates-from 0 results/runs/pp_hard_more_s3/hard_ic3net_tarmac2_more/seed_3
