@@ -4,7 +4,9 @@
 # was still improving. This run starts from that run's final checkpoint, shipped as
 # models/pp_hard_ic3net_tarmac2_more2_s3.pt (byte for byte the run's checkpoint.pt), and trains
 # 7200 updates more at the same rate with the gates trained.
-# Result: not run to its end yet (results/predator_prey.md, "A third continuation for seed 3").
+# Result (session 30): 38.56 steps (87.1% success; 74.78 with its messages zeroed, 76.95
+# shuffled; 37.05 and 37.24 on evaluation seeds 11 and 12), shipped as
+# models/pp_hard_ic3net_tarmac2_more3_s3.pt (results/predator_prey.md, "A third continuation").
 # About 0.4 s per update alone with --threads 2, 1 s beside a second run; resumable (commit its
 # checkpoint with git add -f before stopping).
 # Run from the repository root:
