@@ -4,7 +4,7 @@
 # sizes unchanged. pp_easy_long takes 8.77 +- 0.12 steps over 3 seeds (paper 7.24), and its time is
 # lost in the search for the prey (results/predator_prey.md, "Where the easy steps go"); this asks
 # whether a larger model searches better. Result (sessions 29-30): 9.05, 8.88 and 8.77 steps on
-# seeds 1-3 (8.90 +- 0.08) against 8.58, 8.75 and 8.99 for pp_easy_long (8.77 +- 0.12), so no
+# seeds 1-3 (8.90 +- 0.08) against 8.58, 8.75 and 8.98 for pp_easy_long (8.77 +- 0.12), so no
 # gain (results/predator_prey.md, "A model twice as wide on easy"). About 0.21 s per update on one thread beside a
 # second run (35 min per seed). Resumable. Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_easy_hidden256.yaml

@@ -6,7 +6,7 @@
 # About 0.4 s per update alone with --threads 2, 1 s beside a second run; resumable (commit its
 # checkpoint with git add -f before stopping).
 # Result (sessions 29-30): 42.62 steps (76.9% success; 74.21 with its messages zeroed, 77.45
-# shuffled; 41.06 and 41.28 on evaluation seeds 11 and 12), 1.85 fewer than its start, so the
+# shuffled; 41.06 and 41.28 on evaluation seeds 11 and 12), 1.86 fewer than its start, so the
 # three seeds take 42.08 +- 0.60 after 10800 updates more (results/predator_prey.md, "7200
 # updates more again, for seeds 1, 2 and 3"). Its final checkpoint is committed (git add -f).
 # Run from the repository root, after pp_hard_more_s2 has finished:
