@@ -4,7 +4,9 @@
 # lowest (40.66 training steps). This run starts from that run's final checkpoint (committed with
 # git add -f as its starting point) and trains 7200 updates more at the same rate with the gates
 # trained.
-# Result: not run to its end yet (results/predator_prey.md, "A third continuation").
+# Result (session 30): 40.01 steps (82.5% success; 74.61 with its messages zeroed, 76.95
+# shuffled; 39.51 and 39.22 on evaluation seeds 11 and 12), 2.61 fewer than its start
+# (results/predator_prey.md, "A third continuation"). Its final checkpoint is committed.
 # About 0.4 s per update alone with --threads 2, 0.7-1 s beside a second run; resumable (commit
 # its checkpoint with git add -f before stopping).
 # Run from the repository root:
