@@ -12,6 +12,9 @@
 # Result (session 28): 42.74 steps (79.2% success; 76.10 with its messages zeroed, 76.63
 # shuffled), 0.32 fewer than its start; 40.57 and 42.13 on evaluation seeds 11 and 12, against
 # 43.03 and 42.28 (results/predator_prey.md, "7200 updates more again, for seeds 1, 2 and 3").
+# Session 31 retrained it with --threads 2 (2713 s alone): the same final_eval.json byte for
+# byte and the same metrics.csv but for the wall-clock columns; that checkpoint is committed
+# (git add -f) as the start of experiments/pp_hard_more3.yaml.
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_more2.yaml
 #   python3 scripts/pp_windows.py --window 600 --gates-from 0 results/runs/pp_hard_more2/hard_ic3net_tarmac2_more2/seed_1
