@@ -6,6 +6,10 @@
 # row for row (wall-clock columns aside) and the same final evaluation, and committed that
 # checkpoint (git add -f) as this run's starting point. This run trains 7200 updates more at the
 # same rate with the gates trained.
+# Result (session 31): 40.51 steps (77.8% success; 75.75 with its messages zeroed, 76.88
+# shuffled; 38.57 and 39.88 on evaluation seeds 11 and 12), 2.23 fewer than its start; with
+# seeds 2 and 3 of the same continuation, 39.69 ± 0.58 over 3 seeds (results/predator_prey.md,
+# "A third continuation"). Its final checkpoint is committed. 2974 s with --threads 2.
 # About 0.4 s per update alone with --threads 2, 0.7-1 s beside a second run; resumable (commit
 # its checkpoint with git add -f before stopping).
 # Run from the repository root:
