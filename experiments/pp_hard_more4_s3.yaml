@@ -2,8 +2,8 @@
 # experiments/pp_hard_more3_s3.yaml took seed 3 from 40.88 to 38.56 steps in 7200 updates more at
 # a constant 1e-4, its last 600-update window its lowest (37.65 training steps). This run starts
 # from that run's final checkpoint, shipped as models/pp_hard_ic3net_tarmac2_more3_s3.pt, and
-# trains 7200 updates more at the same rate with the gates trained (about 20M environment steps;
-# about 100M in all for this seed, against IC3Net's published 160M).
+# trains 7200 updates more at the same rate with the gates trained (18.5M environment steps;
+# 98.3M in all for this seed, against about 160M for IC3Net's published runs).
 # Result (session 31): 39.40 steps (83.4% success; 75.45 zeroed, 76.81 shuffled; 37.71 and
 # 38.68 on evaluation seeds 11 and 12), 0.83 more than its start: no gain; its best training
 # window is early (36.20 over updates 1250-1800) (results/predator_prey.md, "A fourth
