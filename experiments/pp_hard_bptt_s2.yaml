@@ -1,0 +1,21 @@
+# Predator-Prey hard, IC3Net + TarMAC 2-round, seed 2: backpropagation through whole episodes.
+# Every hard run so far cut the gradient every 10 steps (train.bptt=10, IC3Net's --detach_gap 10),
+# while the predators take 23.5-24.8 steps to find the prey: a search that remembers where it has
+# been can only be learnt through longer gradients. This run starts from seed 2's checkpoint after
+# the 3600 updates at 3e-5 (experiments/pp_hard_lowlr_s2.yaml) and trains 2400 updates more at the
+# same constant 3e-5 with train.bptt=0 (the whole episode).
+# Result (session 33): stopped at update 700 of 2400 (resumable); its checkpoint there takes 39.18
+# steps (84.1% success), against 38.32 at the start: no gain.
+# See results/predator_prey.md, "Whole-episode BPTT".
+# Resumable (commit its checkpoint with git add -f before stopping).
+# Run from the repository root:
+#   ./build/tarmac sweep --spec experiments/pp_hard_bptt_s2.yaml
+#   python3 scripts/pp_windows.py --window 600 --gates-from 0 results/runs/pp_hard_bptt_s2/hard_ic3net_tarmac2_bptt/seed_2
+out: results/runs/pp_hard_bptt_s2
+jobs: 1
+order: configs
+seeds: [2]
+runs:
+  - name: hard_ic3net_tarmac2_bptt
+    config: configs/pp/hard_ic3net_tarmac2.yaml
+    overrides: [train.init_from=results/runs/pp_hard_lowlr_s2/hard_ic3net_tarmac2_lowlr/seed_2/checkpoint.pt, train.updates=2400, train.gate_warmup=0, train.lr=0.00003, train.lr_final=-1, train.bptt=0, train.log_interval=50, train.checkpoint_interval=50]
