@@ -10,7 +10,7 @@
 # Resumable (commit its checkpoint with git add -f before stopping).
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_bptt_s3.yaml
-#   python3 scripts/pp_windows.py --window 600 --gates-from 0 results/runs/pp_hard_bptt_s3/hard_ic3net_tarmac2_bptt/seed_3
+#   python3 scripts/pp_windows.py --window 350 --gates-from 0 results/runs/pp_hard_bptt_s3/hard_ic3net_tarmac2_bptt/seed_3
 out: results/runs/pp_hard_bptt_s3
 jobs: 1
 order: configs

@@ -1,7 +1,7 @@
 # Predator-Prey hard, IC3Net + TarMAC 2-round, seed 2: half of each predator's return shared.
 # The 2-round models flock while they search: on 1000 replayed episodes of seed 1's 37.50-step
 # model the predators' mean pairwise distance falls from 13.3 cells at the start to 3.7 after 30
-# steps of episodes where no predator has seen the prey, and 100 of its 131 failed episodes never
+# steps of episodes where no predator has seen the prey, and 101 of its 131 failed episodes never
 # see it. With individual returns a predator gains from staying near the others (a short walk
 # once one of them finds the prey) and nothing from the cells it alone would cover. This run
 # starts from seed 2's checkpoint after the 3600 updates at 3e-5 (experiments/pp_hard_lowlr_s2.yaml)
