@@ -14,7 +14,7 @@
 # Resumable (commit the checkpoints with git add -f before stopping).
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_big_s1.yaml
-#   python3 scripts/pp_windows.py --window 200 --gates-from 0 results/runs/pp_hard_big_s1/*/seed_1
+#   python3 scripts/pp_windows.py --window 220 --gates-from 0 results/runs/pp_hard_big_s1/*/seed_1
 out: results/runs/pp_hard_big_s1
 jobs: 2
 order: configs

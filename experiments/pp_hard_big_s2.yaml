@@ -8,7 +8,7 @@
 # Resumable (commit the checkpoint with git add -f before stopping).
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_big_s2.yaml
-#   python3 scripts/pp_windows.py --window 100 --gates-from 0 results/runs/pp_hard_big_s2/hard_ic3net_tarmac2_big/seed_2
+#   python3 scripts/pp_windows.py --window 220 --gates-from 0 results/runs/pp_hard_big_s2/hard_ic3net_tarmac2_big/seed_2
 out: results/runs/pp_hard_big_s2
 jobs: 1
 order: configs
