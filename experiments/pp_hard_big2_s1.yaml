@@ -1,7 +1,7 @@
 # Predator-Prey hard, IC3Net + TarMAC 2-round, seed 1: 2000 updates more of 256 episodes at a
 # constant 5e-5, from seed 1's checkpoint after 620 updates of experiments/pp_hard_big_s1.yaml
 # (results/predator_prey.md, "256 episodes per update"), where seed 3's training was still falling.
-# Status (session 33): started at the end of the session and stopped; its checkpoint is committed
+# Status (session 33): started at the end of the session and stopped at update 320; its checkpoint is committed
 # and the sweep resumes from it. Not evaluated yet.
 # Resumable (commit its checkpoint with git add -f before stopping).
 # Run from the repository root:
