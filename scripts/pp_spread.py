@@ -15,11 +15,8 @@ new (a `coverage` that stops growing).
 """
 import json
 
+import pp_reference
 from replay_util import parse_replay_args
-
-
-def in_window(p, q, v):
-    return abs(p[0] - q[0]) <= v and abs(p[1] - q[1]) <= v
 
 
 def mean_pairwise(cells):
@@ -29,14 +26,15 @@ def mean_pairwise(cells):
     return sum(abs(a[0] - b[0]) + abs(a[1] - b[1]) for a, b in pairs) / len(pairs)
 
 
-def episode_rows(path):
+def load(path):
+    """(the replay's pp_reference.Episode, its step rows, its footer); exits naming the file when
+    it is not a complete Predator-Prey replay."""
     rows = [json.loads(line) for line in open(path)]
-    head = rows[0]
-    if head.get("env", {}).get("name") != "predator_prey":
-        raise SystemExit(f"{path}: not a Predator-Prey replay")
-    if not rows[-1].get("footer"):
-        raise SystemExit(f"{path}: replay has no footer (cut short?)")
-    return head["scene"], [r for r in rows if "t" in r], rows[-1]
+    try:
+        ep = pp_reference.Episode(rows)
+    except (ValueError, KeyError, StopIteration) as e:
+        raise SystemExit(f"{path}: {e}")
+    return ep, [r for r in rows if "t" in r], rows[-1]
 
 
 def measure(paths, steps):
@@ -46,22 +44,20 @@ def measure(paths, steps):
     acc = {t: {"searching": 0, "spread": 0.0, "coverage": 0.0} for t in sorted(set(steps))}
     failed = never_seen = 0
     for path in paths:
-        scene, rows, footer = episode_rows(path)
-        dim, v, n = int(scene["dim"]), int(scene["vision"]), int(scene["predators"])
-        prey = tuple(scene["prey"])
+        ep, rows, footer = load(path)
+        n = len(ep.starts)
         seen = set()
         sighted = False
         for r in rows:
             cells = [tuple(a["pos"]) for a in r["agents"][:n]]
-            for p in cells:
-                seen.update((i, j) for i in range(max(0, p[0] - v), min(dim, p[0] + v + 1))
-                            for j in range(max(0, p[1] - v), min(dim, p[1] + v + 1)))
-            sighted = sighted or any(in_window(p, prey, v) for p in cells)
+            windows = [ep.window(p) for p in cells]
+            seen.update(*windows)
+            sighted = sighted or any(ep.prey in w for w in windows)
             if not sighted and r["t"] in acc:
                 a = acc[r["t"]]
                 a["searching"] += 1
                 a["spread"] += mean_pairwise(cells)
-                a["coverage"] += len(seen) / (dim * dim)
+                a["coverage"] += len(seen) / (ep.dim * ep.dim)
         if not footer["success"]:
             failed += 1
             never_seen += not sighted

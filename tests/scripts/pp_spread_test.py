@@ -86,6 +86,13 @@ class PredatorPreySpreadTest(unittest.TestCase):
                              capture_output=True, text=True)
         self.assertNotEqual(res.returncode, 0)
         self.assertIn("--steps", res.stderr)
+        other = tempfile.TemporaryDirectory()
+        with open(os.path.join(other.name, "episode_0000.jsonl"), "w") as f:
+            f.write(json.dumps({"env": {"name": "traffic_junction"}}) + "\n")
+        res = subprocess.run([sys.executable, SCRIPT, other.name], capture_output=True, text=True)
+        other.cleanup()
+        self.assertNotEqual(res.returncode, 0)
+        self.assertIn("not a Predator-Prey replay", res.stderr)
         empty = tempfile.TemporaryDirectory()
         res = subprocess.run([sys.executable, SCRIPT, empty.name], capture_output=True, text=True)
         empty.cleanup()
