@@ -1,8 +1,9 @@
 # Predator-Prey hard, IC3Net + TarMAC 2-round, seed 3: 2000 updates more of 256 episodes at a
 # constant 5e-5, from seed 3's checkpoint after 620 updates of experiments/pp_hard_big_s3.yaml
 # (results/predator_prey.md, "256 episodes per update"), where seed 3's training was still falling.
-# Status (session 33): started at the end of the session and stopped at update 320; its checkpoint is committed
-# and the sweep resumes from it. Not evaluated yet.
+# Status (session 34): stopped at update 660, its training level; 36.60 steps (eval_update660.json) against
+# 35.99 at the start, no gain (results/predator_prey.md, "640-660 updates more of 256 episodes"). Its
+# checkpoint is committed and the sweep resumes from it.
 # Resumable (commit its checkpoint with git add -f before stopping).
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_big2_s3.yaml
