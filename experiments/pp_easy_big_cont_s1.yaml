@@ -4,7 +4,7 @@
 # experiments/pp_hard_big_s1.yaml does on hard (results/predator_prey.md, "256 episodes per
 # update"). The starting checkpoint was retrained in session 34 from that run's config.yaml.
 # Result (session 34): 8.65 steps against 8.58 at the start (8.68 over three evaluation seeds
-# for both), training level at 8.62-8.68: no gain (results/predator_prey.md, "256 episodes per
+# for both), training level at 8.62-8.67: no gain (results/predator_prey.md, "256 episodes per
 # update at 5e-5 on easy").
 # Resumable (commit its checkpoint with git add -f before stopping).
 # Run from the repository root:
