@@ -6,9 +6,9 @@
 # model used its messages yet (results/predator_prey.md, "Same-step rounds"); on easy they are
 # worth about 2 steps. Started in session 34; 2-3 hours of one core per run, so a run spans
 # sessions: commit its checkpoint before stopping.
-# Status (session 34): seeds 1 and 2 stopped at update 5450 and 5150 (checkpoints committed), both
-# after a collapse inside the warm-up; seed 1 at 42.41 steps (eval_update5450.json), seed 2 at 57.25
-# (eval_update5150.json). Seed 3 not started.
+# Status (session 35): seeds 1 and 2 finished: seed 1 takes 38.27 steps (next_step: 45.90), seed 2
+# 60.54 after a second collapse at update 6600-6650 (next_step: 45.58); both continue in
+# experiments/pp_hard_same_more_s{1,2}.yaml. Seed 3 started in session 35 (checkpoint committed).
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_same_long.yaml
 #   python3 scripts/pp_table.py results/runs/pp_hard_same_long

@@ -414,7 +414,35 @@ TEST(Ic3NetTrainer, UpdatesAreDeterministicAcrossThreads) {
   EXPECT_EQ(runs[0].policy_loss, runs[1].policy_loss);
   EXPECT_EQ(runs[0].value_loss, runs[1].value_loss);
   EXPECT_EQ(runs[0].gate_open, runs[1].gate_open);
+  EXPECT_GT(runs[0].grad_norm, 0);  // logged without clipping too
+  EXPECT_EQ(runs[0].grad_norm, runs[1].grad_norm);
   EXPECT_EQ(weights[0], weights[1]);
+}
+
+// The norm logged without clipping is the one clipping measures: with a
+// threshold the first update does not reach, both runs take the same step
+// and log the same norm (up to float summation order).
+TEST(Ic3NetTrainer, GradNormWithoutClippingIsTheClippedNorm) {
+  testing_util::ScratchDir dir;
+  std::vector<double> norms;
+  std::vector<torch::Tensor> heads;
+  for (const char* clip :
+       {"train.max_grad_norm=0", "train.max_grad_norm=1e6"}) {
+    const Config config =
+        pp_config("ic3net_tarmac", {"train.algo=ic3net", "train.num_envs=4",
+                                    "train.shards=2", "train.threads=1", clip,
+                                    "eval.episodes=0", "train.updates=1"});
+    Trainer trainer(config, dir.Sub("run" + std::to_string(norms.size())),
+                    false, false);
+    norms.push_back(trainer.train_update(0).grad_norm);
+    for (const auto& p : trainer.policy()->named_parameters())
+      if (p.key() == "action_head.weight")
+        heads.push_back(p.value().detach().clone());
+  }
+  ASSERT_EQ(heads.size(), 2u);
+  EXPECT_GT(norms[0], 0);
+  EXPECT_NEAR(norms[0], norms[1], 1e-5 * norms[1]);
+  EXPECT_TRUE(torch::equal(heads[0], heads[1]));
 }
 
 TEST(Ic3NetTrainer, GateWarmupNeedsAGatedKind) {

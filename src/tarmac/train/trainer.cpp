@@ -565,6 +565,7 @@ UpdateStats Trainer::train_update(int64_t update, bool stop_requested) {
   });
   // The one flat gradient bucket of this update.
   const torch::Tensor grads = comm_->all_gather(local_grads);
+  double grad_norm = 0;
   {
     torch::NoGradGuard no_grad;
     torch::Tensor sum = grads[0].narrow(0, 0, param_count_).clone();
@@ -577,8 +578,14 @@ UpdateStats Trainer::train_update(int64_t update, bool stop_requested) {
           sum.narrow(0, offset, numel).view_as(param).clone();
       offset += numel;
     }
+    // Logged without clipping too, since a run that comes apart shows it
+    // here; a plain loop, so the figure does not depend on ATen's threads.
+    const float* g = sum.data_ptr<float>();
+    double squares = 0;
+    for (int64_t i = 0; i < param_count_; ++i)
+      squares += static_cast<double>(g[i]) * g[i];
+    grad_norm = std::sqrt(squares);
   }
-  double grad_norm = 0;
   const double max_norm = config_.get_double("train.max_grad_norm");
   if (max_norm > 0)
     grad_norm = torch::nn::utils::clip_grad_norm_(params_, max_norm);

@@ -33,7 +33,8 @@ namespace tarmac {
 // Statistics of one update.
 struct UpdateStats {
   double episodes = 0, success = 0, reward = 0, length = 0;
-  double entropy = 0, policy_loss = 0, value_loss = 0, grad_norm = 0;
+  double entropy = 0, policy_loss = 0, value_loss = 0;
+  double grad_norm = 0;  // L2 norm of the whole gradient, before clipping
   double agent_steps = 0, env_steps = 0;
   double gate_open = 0;  // open IC3Net gates summed over alive agent-steps
   std::vector<double>
