@@ -2,7 +2,7 @@
 # the next_step chain its last gains (256 episodes per update at a constant 5e-5,
 # experiments/pp_hard_big_s1.yaml), applied directly to seed 1 of experiments/pp_hard_same_long.yaml
 # after its 7200 updates (38.27 steps). 3600 updates more at 1e-4 (experiments/
-# pp_hard_same_more_s1.yaml) had left it level (training 38.29-39.47 per 300 updates, stopped
+# pp_hard_same_more_s1.yaml) had left it level (training 38.29-39.25 per 300 updates, stopped
 # at update 2050).
 # Result (session 35): stopped at update 680 (checkpoint committed, resumable): 37.74 steps (88.1%
 # success; 37.14 and 38.25 on evaluation seeds 11 and 12) against 38.27 at the start; training

@@ -5,7 +5,7 @@
 # took seed 1 from 45.90 to 43.06 steps with this step (results/predator_prey.md, "Where the hard
 # steps go, and 3600 updates more").
 # About 1.5 s per update on one core: 1.5 hours, resumable (commit its checkpoint before stopping).
-# Result (session 35): level. Training 38.29-39.47 steps per 300 updates against 38.22 at the
+# Result (session 35): level. Training 38.29-39.25 steps per 300 updates against 38.22 at the
 # start; stopped at update 2050 (checkpoint committed, resumable), where it takes 37.68 steps
 # (84.7% success; 37.53 and 38.10 on evaluation seeds 11 and 12) against 38.27 at the start.
 # Run from the repository root, once seed 1 of pp_hard_same_long has finished:
