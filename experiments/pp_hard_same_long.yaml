@@ -8,7 +8,7 @@
 # sessions: commit its checkpoint before stopping.
 # Status (session 35): seeds 1 and 2 finished: seed 1 takes 38.27 steps (next_step: 45.90), seed 2
 # 60.54 after a second collapse at update 6600-6650 (next_step: 45.58). Seed 1 continues in
-# experiments/pp_hard_same_more_s1.yaml and pp_hard_same_big_s1.yaml; pp_hard_same_more_s2.yaml is ready. Seed 3 stopped at update 5300 (checkpoint committed).
+# experiments/pp_hard_same_more_s1.yaml and pp_hard_same_big_s1.yaml; pp_hard_same_more_s2.yaml is ready. Seed 3 finished: 48.95 (next_step: 51.47).
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_same_long.yaml
 #   python3 scripts/pp_table.py results/runs/pp_hard_same_long
