@@ -392,6 +392,41 @@ TEST(Determinism, ExtendedRunMatchesALongerRun) {
   EXPECT_FALSE(fs::exists(b + "/checkpoint.update6.pt"));
 }
 
+// train.entropy_coef_updates gives the entropy schedule its own length: the
+// coefficient falls linearly to train.entropy_coef_final at that update and
+// stays there, whatever train.updates is.
+TEST(Determinism, EntropyScheduleHasItsOwnHorizon) {
+  ScratchDir dir;
+  Trainer trainer(TinyConfig({"train.updates=10", "train.entropy_coef=0.01",
+                              "train.entropy_coef_final=0",
+                              "train.entropy_coef_updates=5"}),
+                  dir.Sub("run"), /*resume=*/false, /*progress=*/false);
+  EXPECT_DOUBLE_EQ(trainer.entropy_coef(0), 0.01);
+  EXPECT_DOUBLE_EQ(trainer.entropy_coef(2), 0.005);
+  EXPECT_DOUBLE_EQ(trainer.entropy_coef(4), 0.0);
+  EXPECT_DOUBLE_EQ(trainer.entropy_coef(9), 0.0);
+  Trainer whole_run(TinyConfig({"train.updates=11", "train.entropy_coef=0.01",
+                                "train.entropy_coef_final=0"}),
+                    dir.Sub("whole"), /*resume=*/false, /*progress=*/false);
+  EXPECT_DOUBLE_EQ(whole_run.entropy_coef(5), 0.005);
+}
+
+// With its own horizon the entropy schedule does not depend on train.updates,
+// so such a run may be extended, and it ends like a longer run.
+TEST(Determinism, RunWithEntropyHorizonCanBeExtended) {
+  ScratchDir dir;
+  const Config config = TinyConfig(
+      {"eval.episodes=10", "train.entropy_coef=0.05",
+       "train.entropy_coef_final=0", "train.entropy_coef_updates=4"});
+  Config longer = config;
+  longer.set("train.updates", "10");
+  train(longer, dir.Sub("a"));
+  const std::string b = dir.Sub("b");
+  train(config, b);  // 6 updates
+  resume_with_updates(b, 10);
+  expect_same_run(dir.Sub("a"), b);
+}
+
 // A run whose length is no multiple of the log interval ends on a short
 // metrics row; extended, it still reaches the weights and evaluation of a run
 // configured with the longer length.

@@ -109,6 +109,10 @@ std::vector<ParamDef> main_defs() {
        "entropy coefficient at the last update, reached linearly (-1: "
        "constant)",
        -1, 100},
+      {"train.entropy_coef_updates", T::kInt, "0",
+       "updates over which the entropy coefficient reaches "
+       "train.entropy_coef_final, constant after (0: the whole run)",
+       0, kMaxInt},
       {"train.value_coef", T::kDouble, "0.5", "weight of the critic loss", 0,
        100},
       {"train.critic_detach", T::kBool, "true",

@@ -279,7 +279,9 @@ void Trainer::start_from_weights(const std::string& source,
 void Trainer::check_updates_change(int64_t at_update) {
   if (resume_updates_ == config_.get_int("train.updates")) return;
   for (const char* key : {"train.lr_final", "train.entropy_coef_final"}) {
-    if (config_.get_double(key) != -1) {
+    const bool own_horizon = std::string(key) == "train.entropy_coef_final" &&
+                             config_.get_int("train.entropy_coef_updates") > 0;
+    if (config_.get_double(key) != -1 && !own_horizon) {
       throw InputError(std::string(key) +
                        " is set, so its linear schedule is spread over "
                        "train.updates; this run cannot change its number of "
@@ -650,9 +652,11 @@ double linear_schedule(double start, double final_value, int64_t update,
 }  // namespace
 
 double Trainer::entropy_coef(int64_t update) const {
-  return linear_schedule(config_.get_double("train.entropy_coef"),
-                         config_.get_double("train.entropy_coef_final"), update,
-                         config_.get_int("train.updates"));
+  const int64_t horizon = config_.get_int("train.entropy_coef_updates");
+  return linear_schedule(
+      config_.get_double("train.entropy_coef"),
+      config_.get_double("train.entropy_coef_final"), update,
+      horizon > 0 ? horizon : config_.get_int("train.updates"));
 }
 
 double Trainer::learning_rate(int64_t update) const {

@@ -49,11 +49,11 @@ struct RunOptions {
   bool resume = false;
   // With `resume`: the run's train.updates becomes this (0: unchanged), to
   // extend a finished run or change where an unfinished one stops. Refused
-  // when a linear schedule (train.lr_final, train.entropy_coef_final) depends
-  // on train.updates; otherwise the run continues exactly like one configured
-  // with this many updates from the start. A finished run's final_eval.json
-  // and checkpoint.pt are kept as final_eval.update<K>.json and
-  // checkpoint.update<K>.pt.
+  // when a linear schedule (train.lr_final, or train.entropy_coef_final without
+  // train.entropy_coef_updates) depends on train.updates; otherwise the run
+  // continues exactly like one configured with this many updates from the
+  // start. A finished run's final_eval.json and checkpoint.pt are kept as
+  // final_eval.update<K>.json and checkpoint.update<K>.pt.
   int64_t resume_updates = 0;
   bool progress = true;  // a line per log interval on stderr (rank 0 only)
   int threads = 0;       // shard workers of this process; 0: train.threads
@@ -97,7 +97,8 @@ class Trainer {
   UpdateStats train_update(int64_t update, bool stop_requested = false);
 
   // Entropy coefficient at `update`: train.entropy_coef, annealed linearly to
-  // train.entropy_coef_final over the run when that is set.
+  // train.entropy_coef_final when that is set, over train.entropy_coef_updates
+  // updates (then constant) or, when that is 0, over the run.
   double entropy_coef(int64_t update) const;
 
   // Learning rate at `update`: train.lr, annealed linearly to train.lr_final
