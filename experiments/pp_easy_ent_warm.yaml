@@ -4,13 +4,16 @@
 # (train.entropy_coef_updates), so it acts on the action head alone. Spread over the whole run
 # (experiments/pp_easy_ent.yaml) it sped up the warm-up but kept the gates partly shut after it
 # and ended worse on seed 1 (9.07 against 8.58).
+# Result (session 36): seed 1 only, 8.84 steps (97.4% success, 99.98% of gates open) against 8.58
+# without the bonus: ahead up to update 3000 (9.69 training steps over 2050-3000 against 11.97),
+# behind from 5000 on (9.26 over 5050-6000 against 8.97); seeds 2-3 not run.
 # About 17 minutes of one core per run. Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_easy_ent_warm.yaml --threads 1
 #   python3 scripts/pp_table.py results/runs/pp_easy_ent_warm
 out: results/runs/pp_easy_ent_warm
 jobs: 1
 order: seeds
-seeds: [1, 2, 3]
+seeds: [1]
 runs:
   - name: easy_ic3net_tarmac2_ent_warm
     config: configs/pp/easy_ic3net_tarmac2.yaml

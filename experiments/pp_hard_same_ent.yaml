@@ -11,7 +11,7 @@
 out: results/runs/pp_hard_same_ent
 jobs: 2
 order: seeds
-seeds: [2, 3]
+seeds: [1, 2, 3]
 runs:
   - name: hard_ic3net_tarmac2_same_ent
     config: configs/pp/hard_ic3net_tarmac2.yaml
