@@ -7,7 +7,7 @@
 # 2-3 hours of one core per run: resumable, commit its checkpoint before stopping.
 # Status (session 36): stopped at updates 1450, 5950 and 5900 (seeds 1-3; checkpoints committed,
 # the sweep resumes them). Seed 2 takes 35.49 steps at update 5950 (34.51 over three evaluation
-# seeds), seed 3 39.13 at 5900; results/predator_prey.md, "An entropy bonus on hard".
+# seeds), seed 3 39.14 at 5900; results/predator_prey.md, "An entropy bonus on hard".
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_same_ent.yaml --threads 1
 #   python3 scripts/pp_windows.py --window 600 --gates-from 0 results/runs/pp_hard_same_ent/hard_ic3net_tarmac2_same_ent/seed_*
