@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tarmac/envs/registry.h"
@@ -278,10 +279,14 @@ void Trainer::start_from_weights(const std::string& source,
 
 void Trainer::check_updates_change(int64_t at_update) {
   if (resume_updates_ == config_.get_int("train.updates")) return;
-  for (const char* key : {"train.lr_final", "train.entropy_coef_final"}) {
-    const bool own_horizon = std::string(key) == "train.entropy_coef_final" &&
-                             config_.get_int("train.entropy_coef_updates") > 0;
-    if (config_.get_double(key) != -1 && !own_horizon) {
+  // A schedule follows train.updates when it has a final value and no length
+  // of its own.
+  const std::pair<const char*, bool> schedules[] = {
+      {"train.lr_final", true},
+      {"train.entropy_coef_final",
+       config_.get_int("train.entropy_coef_updates") == 0}};
+  for (const auto& [key, follows_run] : schedules) {
+    if (follows_run && config_.get_double(key) != -1) {
       throw InputError(std::string(key) +
                        " is set, so its linear schedule is spread over "
                        "train.updates; this run cannot change its number of "
