@@ -5,9 +5,9 @@
 # (60.54 and 48.95 steps against seed 1's 38.27). On easy, a bonus of 0.01 kept the entropy near
 # 1.4 and left the curve the same within noise (docs/predator_prey.md). Started in session 36;
 # 2-3 hours of one core per run: resumable, commit its checkpoint before stopping.
-# Status (session 36): stopped at updates 2900, 5950 and 5900 (seeds 1-3; checkpoints committed,
-# the sweep resumes them). Seed 2 takes 35.49 steps at update 5950 (34.51 over three evaluation
-# seeds), seed 3 39.14 at 5900; results/predator_prey.md, "An entropy bonus on hard".
+# Result (session 37): 35.95, 34.00 and 35.12 steps (seeds 1-3), 35.03 ± 0.57 over 3 seeds
+# against the paper's 35.57; seed 2 is models/pp_hard_ic3net_tarmac2_same_ent_s2.pt;
+# results/predator_prey.md, "An entropy bonus on hard".
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_same_ent.yaml --threads 1
 #   python3 scripts/pp_windows.py --window 600 --gates-from 0 results/runs/pp_hard_same_ent/hard_ic3net_tarmac2_same_ent/seed_*
