@@ -2,7 +2,7 @@
 # experiments/pp_hard_long_warm.yaml (seed 1, 45.90 steps after 7200 updates, about 35M
 # environment steps, still falling by 0.5-3.6 steps per 600 updates at the end) towards the
 # paper's 35.57? A new run starts from its final weights and optimizer state
-# (models/pp_hard_ic3net_tarmac2.pt, train.init_from) and trains 3600 updates more (about 10M
+# (models/pp_hard_ic3net_tarmac2_u7200.pt, train.init_from) and trains 3600 updates more (about 10M
 # environment steps) at the rate it ended on (1e-4, constant), its gates trained from the start.
 # A second run does the same with shared returns (train.mean_ratio=1, each agent trained on the
 # mean of all agents' returns): the model's predators find the prey no sooner than a search
@@ -22,7 +22,7 @@ seeds: [1]
 runs:
   - name: hard_ic3net_tarmac2_more
     config: configs/pp/hard_ic3net_tarmac2.yaml
-    overrides: [train.init_from=models/pp_hard_ic3net_tarmac2.pt, train.updates=3600, train.gate_warmup=0, train.lr=0.0001, train.lr_final=-1, train.log_interval=50, train.checkpoint_interval=50]
+    overrides: [train.init_from=models/pp_hard_ic3net_tarmac2_u7200.pt, train.updates=3600, train.gate_warmup=0, train.lr=0.0001, train.lr_final=-1, train.log_interval=50, train.checkpoint_interval=50]
   - name: hard_ic3net_tarmac2_more_shared
     config: configs/pp/hard_ic3net_tarmac2.yaml
-    overrides: [train.init_from=models/pp_hard_ic3net_tarmac2.pt, train.updates=3600, train.gate_warmup=0, train.lr=0.0001, train.lr_final=-1, train.log_interval=50, train.checkpoint_interval=50, train.mean_ratio=1]
+    overrides: [train.init_from=models/pp_hard_ic3net_tarmac2_u7200.pt, train.updates=3600, train.gate_warmup=0, train.lr=0.0001, train.lr_final=-1, train.log_interval=50, train.checkpoint_interval=50, train.mean_ratio=1]

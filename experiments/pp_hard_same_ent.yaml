@@ -6,7 +6,7 @@
 # 1.4 and left the curve the same within noise (docs/predator_prey.md). Started in session 36;
 # 2-3 hours of one core per run: resumable, commit its checkpoint before stopping.
 # Result (session 37): 35.95, 34.00 and 35.12 steps (seeds 1-3), 35.03 ± 0.57 over 3 seeds
-# against the paper's 35.57; seed 2 is models/pp_hard_ic3net_tarmac2_same_ent_s2.pt;
+# against the paper's 35.57; seed 2 is models/pp_hard_ic3net_tarmac2.pt;
 # results/predator_prey.md, "An entropy bonus on hard".
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_same_ent.yaml --threads 1

@@ -15,6 +15,6 @@ run() {  # run NAME EPISODES SEED
 }
 for s in 11 12 13 2024; do run tj_easy_tarmac 1000 $s; done
 run tj_easy_tarmac 10000 777
-for m in tj_hard_tarmac2 shapes50_rrgb_tarmac pp_hard_ic3net_tarmac2_same_ent_s2 pp_hard_ic3net_tarmac2 pp_hard_ic3net_tarmac2_more pp_hard_ic3net_tarmac2_more2_s3 pp_hard_ic3net_tarmac2_more3_s3 pp_hard_ic3net_tarmac2_lowlr_s1 pp_hard_ic3net_tarmac2_big_s3 pp_hard_ic3net_tarmac2_u1800 pp_hard_ic3net_tarmac2_u450 house_tarmac house_tarmac_s1 house_tarmac_u600; do
+for m in tj_hard_tarmac2 shapes50_rrgb_tarmac pp_hard_ic3net_tarmac2 pp_hard_ic3net_tarmac2_u7200 pp_hard_ic3net_tarmac2_more pp_hard_ic3net_tarmac2_more2_s3 pp_hard_ic3net_tarmac2_more3_s3 pp_hard_ic3net_tarmac2_lowlr_s1 pp_hard_ic3net_tarmac2_big_s3 pp_hard_ic3net_tarmac2_u1800 pp_hard_ic3net_tarmac2_u450 house_tarmac house_tarmac_s1 house_tarmac_u600; do
   for s in 11 12; do run $m 1000 $s; done
 done

@@ -41,7 +41,7 @@ train:
   normalize_advantages: false
   max_grad_norm: 0
   gate_warmup: 0
-  init_from: models/pp_hard_ic3net_tarmac2.pt
+  init_from: models/pp_hard_ic3net_tarmac2_u7200.pt
   bptt: 10
   shards: 2
   threads: 1

@@ -1,4 +1,4 @@
-seed: 2
+seed: 1
 env:
   name: predator_prey
   difficulty: hard
@@ -12,11 +12,10 @@ env:
 model:
   comm: ic3net_tarmac
   hidden: 128
-  rnn: gru
   key_dim: 16
   value_dim: 32
   rounds: 2
-  round_timing: same_step
+  round_timing: next_step
   critic_hidden: 128
   gate: both
   encoder: linear
@@ -33,15 +32,14 @@ train:
   rmsprop_alpha: 0.97
   rmsprop_eps: 1.0e-06
   gamma: 1.0
-  entropy_coef: 0.01
-  entropy_coef_final: 0
+  entropy_coef: 0.0
+  entropy_coef_final: -1
   value_coef: 0.01
   critic_detach: true
   gae_lambda: 1
   normalize_advantages: false
   max_grad_norm: 0
   gate_warmup: 3600
-  init_from: ""
   bptt: 10
   shards: 2
   threads: 1
