@@ -1,5 +1,5 @@
 # Predator-Prey hard at 4x the budget of experiments/pp_hard_warm.yaml: 7200 updates of 64
-# episodes (about 35M environment steps), the rate falling linearly from 1e-3 to 1e-4, and the
+# episodes (27.3M environment steps on seed 1), the rate falling linearly from 1e-3 to 1e-4, and the
 # gates held open and untrained for the first half of the run (3600 updates), the recipe of
 # experiments/pp_medium_long_warm.yaml. On medium, a warm-up of 750 of 6000 updates left two
 # seeds of three with their gates shut and their messages unused. At the constant rate and a

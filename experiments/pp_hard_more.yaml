@@ -1,5 +1,5 @@
 # Predator-Prey hard, IC3Net + TarMAC 2-round: does more training move the model of
-# experiments/pp_hard_long_warm.yaml (seed 1, 45.90 steps after 7200 updates, about 35M
+# experiments/pp_hard_long_warm.yaml (seed 1, 45.90 steps after 7200 updates, 27.3M
 # environment steps, still falling by 0.5-3.6 steps per 600 updates at the end) towards the
 # paper's 35.57? A new run starts from its final weights and optimizer state
 # (models/pp_hard_ic3net_tarmac2_u7200.pt, train.init_from) and trains 3600 updates more (about 10M

@@ -30,7 +30,7 @@ train:
   mean_ratio: 0.0
   # Every gate held open and untrained for the first half of the run; without it the gates shut
   # before the messages mean anything (results/predator_prey.md, "Gate warm-up"). IC3Net has no
-  # warm-up. 7200 updates (about 35M env steps) with the rate falling linearly to 1e-4 and 3600 of
+  # warm-up. 7200 updates (27.3M env steps on seed 1) with the rate falling linearly to 1e-4 and 3600 of
   # warm-up, the medium recipe: 45.90 steps on seed 1 (72.2% success; 75.28 with its messages
   # zeroed), against 72.29-75.23 over 3 seeds with 1800 updates, a warm-up of 900 and a constant
   # rate (experiments/pp_hard_long_warm.yaml, results/predator_prey.md "Hard with the gates held

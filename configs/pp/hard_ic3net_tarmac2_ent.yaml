@@ -33,12 +33,9 @@ train:
   mean_ratio: 0.0
   # Every gate held open and untrained for the first half of the run; without it the gates shut
   # before the messages mean anything (results/predator_prey.md, "Gate warm-up"). IC3Net has no
-  # warm-up. 7200 updates (about 35M env steps) with the rate falling linearly to 1e-4 and 3600 of
-  # warm-up, the medium recipe: 45.90 steps on seed 1 (72.2% success; 75.28 with its messages
-  # zeroed), against 72.29-75.23 over 3 seeds with 1800 updates, a warm-up of 900 and a constant
-  # rate (experiments/pp_hard_long_warm.yaml, results/predator_prey.md "Hard with the gates held
-  # open for half of 7200 updates"). Runs before 2026-12-18 used 10000 updates, a warm-up of 900
-  # and a constant rate (train.lr_final=-1).
+  # warm-up. 7200 updates (20.0-21.4M env steps) with the rate falling linearly to 1e-4 and 3600
+  # of warm-up, the medium recipe; with this file's round timing and bonus: 35.95, 34.00 and 35.12
+  # steps on seeds 1-3 (93.5-94.5% success; 76.8-77.0 with the messages zeroed).
   gate_warmup: 3600
   num_envs: 64
   shards: 2
