@@ -7,7 +7,8 @@
 # compare one recipe again (without the bonus: IC3Net 56.45 ± 2.14, 1-round 60.38 ± 8.30).
 # Started in session 37; 1-2 hours of one core per run: resumable, commit its checkpoints
 # before stopping. Status (session 37): seed 1 of both finished: IC3Net 38.72 steps (paper 52.4),
-# 1-round 35.76 (paper 41.67); seeds 2 and 3 not started (results/predator_prey.md, "The same
+# 1-round 35.76 (paper 41.67); seed 2 stopped at updates 950 (IC3Net) and 1200 (1-round),
+# checkpoints committed, the sweep resumes them; seed 3 not started (results/predator_prey.md, "The same
 # bonus for hard IC3Net and 1-round").
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_ent_others.yaml --threads 1
