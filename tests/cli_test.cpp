@@ -176,6 +176,17 @@ TEST(Cli, EvalCorruptCheckpointNamesPath) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.exit_code, -1) << "crashed instead of exiting";
   EXPECT_TRUE(Contains(r.err, path));
+  // The reason, without LibTorch's C++ backtrace.
+  EXPECT_FALSE(Contains(r.err, "Exception raised from")) << r.err;
+}
+
+TEST(Cli, EvalZeroEpisodesSaysWhatIsExpected) {
+  ScratchDir scratch;
+  const CommandResult r = RunCli(
+      "eval --checkpoint models/tj_easy_tarmac.pt --episodes 0", scratch);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(Contains(r.err, "--episodes")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "must be a positive integer, got 0")) << r.err;
 }
 
 TEST(Cli, ResumeWithoutCheckpointNamesCheckpoint) {

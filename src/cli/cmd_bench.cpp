@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "tarmac/bench/bench.h"
 #include "tarmac/envs/house.h"
 #include "tarmac/util/subprocess.h"
@@ -54,7 +55,7 @@ void add_bench_command(CLI::App& app) {
                 "only the case \"house render 64x64\"");
   cmd->add_option("--threads", opts->threads,
                   "shard workers for training cases")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_int());
   cmd->callback([=] {
     std::fprintf(stderr, "[bench] house render 64x64 ...\n");
     const double fps = house_render_fps(opts->quick);

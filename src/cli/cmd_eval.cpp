@@ -3,6 +3,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "tarmac/eval/evaluate.h"
 #include "tarmac/train/config.h"
 #include "tarmac/util/system_info.h"
@@ -23,17 +24,17 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--checkpoint", *ckpt, "checkpoint file (carries its config)")
       ->required();
   cmd->add_option("--episodes", *episodes, "number of episodes")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_int());
   cmd->add_option("--seed", *seed, "evaluation seed")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_int());
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->add_flag("--greedy", *greedy,
                 "take the most likely action instead of sampling");
   cmd->add_option("--num-envs", *num_envs, "parallel environments")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_int());
   cmd->add_option("--threads", *threads,
                   "batches evaluated at once (results do not depend on it)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_int());
   cmd->add_option("--ablate-messages", *ablation,
                   "none | zero (every received message is zeros) | shuffle "
                   "(each environment reads the next environment's messages; "

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "tarmac/eval/evaluate.h"
 #include "tarmac/eval/replay.h"
 #include "tarmac/eval/replay_recorder.h"
@@ -56,17 +57,17 @@ void add_replay_command(CLI::App& app) {
   cmd->add_option("--out", *out, "directory for episode_XXXX.jsonl")
       ->required();
   cmd->add_option("--episodes", options->episodes, "number of episodes")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_int())
       ->capture_default_str();
   cmd->add_option("--seed", *seed,
                   "evaluation seed: episode k is `tarmac eval` episode k")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_int())
       ->capture_default_str();
   cmd->add_flag("--greedy", options->greedy,
                 "take the most likely action instead of sampling");
   cmd->add_option("--num-envs", options->num_envs,
                   "episodes stepped together (results do not depend on it)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_int())
       ->capture_default_str();
   cmd->add_flag("--force", *force, "replace replay files already in --out");
   cmd->callback([=] {

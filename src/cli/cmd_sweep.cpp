@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "tarmac/util/dir_lock.h"
 #include "tarmac/util/file_io.h"
 #include "tarmac/util/params.h"
@@ -201,12 +202,12 @@ void add_sweep_command(CLI::App& app) {
   auto jobs_flag = std::make_shared<int>(0);
   cmd->add_option("--jobs", *jobs_flag,
                   "runs at a time (default: the spec's 'jobs', else 2)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_int());
   auto threads_flag = std::make_shared<int>(0);
   cmd->add_option("--threads", *threads_flag,
                   "threads of each run (default: 1 when jobs > 1, else the "
                   "config's train.threads); results do not depend on it")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_int());
   auto seeds = std::make_shared<std::vector<std::string>>();
   cmd->add_option("--seeds", *seeds,
                   "only these of the spec's seeds, comma-separated (e.g. 4,5); "

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "tarmac/train/checkpoint.h"
 #include "tarmac/train/config.h"
 #include "tarmac/train/distributed.h"
@@ -46,12 +47,12 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--threads", *threads,
                   "shard workers of this process, also with --resume "
                   "(default: train.threads; results do not depend on it)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_int());
   cmd->add_option("--world-size", dist->world_size,
                   "number of cooperating processes (ranks)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_int());
   cmd->add_option("--rank", dist->rank, "this process's rank, 0..world-1")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_int());
   cmd->add_option("--master", dist->master,
                   "HOST:PORT where rank 0 serves the rendezvous store")
       ->capture_default_str();

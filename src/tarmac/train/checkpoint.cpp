@@ -28,6 +28,13 @@ std::string tensor_string(const torch::Tensor& t) {
                      t.numel());
 }
 
+// LibTorch appends a multi-line C++ backtrace to its messages; users need only
+// the reason.
+std::string first_line(const char* what) {
+  std::string text(what);
+  return text.substr(0, std::min(text.find('\n'), size_t{200}));
+}
+
 void open_archive(const std::string& path,
                   torch::serialize::InputArchive* archive) {
   if (!std::filesystem::exists(path))
@@ -35,9 +42,9 @@ void open_archive(const std::string& path,
   try {
     archive->load_from(path);
   } catch (const std::exception& e) {
-    throw InputError("checkpoint '" + path +
-                     "' is corrupt or not a tarmac checkpoint: " +
-                     std::string(e.what()).substr(0, 200));
+    throw InputError(
+        "checkpoint '" + path +
+        "' is corrupt or not a tarmac checkpoint: " + first_line(e.what()));
   }
 }
 
@@ -46,9 +53,9 @@ void open_archive_bytes(const std::string& bytes, const std::string& origin,
   try {
     archive->load_from(bytes.data(), bytes.size());
   } catch (const std::exception& e) {
-    throw InputError("checkpoint '" + origin +
-                     "' is corrupt or not a tarmac checkpoint: " +
-                     std::string(e.what()).substr(0, 200));
+    throw InputError(
+        "checkpoint '" + origin +
+        "' is corrupt or not a tarmac checkpoint: " + first_line(e.what()));
   }
 }
 
@@ -139,9 +146,9 @@ void load_state(torch::serialize::InputArchive& archive,
       optimizer->load(optim);
     }
   } catch (const c10::Error& e) {
-    throw InputError("checkpoint '" + path +
-                     "' does not match the model of its config: " +
-                     std::string(e.what()).substr(0, 200));
+    throw InputError(
+        "checkpoint '" + path +
+        "' does not match the model of its config: " + first_line(e.what()));
   }
 }
 
