@@ -7,8 +7,8 @@
 # compare one recipe again (without the bonus: IC3Net 56.45 ± 2.14, 1-round 60.38 ± 8.30).
 # Started in session 37; 1-2 hours of one core per run: resumable, commit its checkpoints
 # before stopping. Status (session 38): seeds 1 and 2 of both finished: IC3Net 38.72 and 39.57
-# steps (paper 52.4), 1-round 35.76 and 36.36 (paper 41.67); seed 3 of both started, checkpoints
-# committed, the sweep resumes them (results/predator_prey.md, "The same bonus for hard IC3Net and
+# steps (paper 52.4), 1-round 35.76 and 36.36 (paper 41.67); seed 3 stopped at updates 3350
+# (IC3Net) and 2200 (1-round), checkpoints committed, the sweep resumes them (results/predator_prey.md, "The same bonus for hard IC3Net and
 # 1-round").
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_ent_others.yaml --threads 1
