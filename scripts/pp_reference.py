@@ -23,6 +23,10 @@ ends; `gather_bound` is the least `gather` the predators' cells at that moment a
 Manhattan distance from a predator to the prey). `gather_excess`, the mean of `gather -
 gather_bound` over the successful episodes, is the time lost after the prey is found, which
 perfect same-step messages bring to 0 (a failed episode's gather is cut by the step limit).
+`arrival` is the predators' mean arrival: the mean over predators of the moves until each is on
+the prey (the episode's steps for one that never gets there). With IC3Net's mixed reward (0 on the
+prey) a predator's return is -0.05 x its own arrival, so `arrival` is what the predators' summed
+returns measure, while `steps_taken` is the last arrival.
 `--gates` adds the learnt policy's open gates by role: the fraction of the step rows in which a
 living predator's gate was open, and the same for the prey when it takes part in communication
 (`env.prey_comm`, the last agent slot); "-" (null in JSON) where the replays record no gates.
@@ -72,6 +76,11 @@ class Episode:
         self.learnt_first = next(
             ((min(t, int(self.learnt_steps)), cells) for t, cells in enumerate(trail)
              if self.prey in cells), (int(self.learnt_steps), trail[-1]))
+        # The footer's cells are those after the episode's last move, whatever rows precede it.
+        steps = int(self.learnt_steps)
+        self.learnt_arrivals = [
+            next((min(t, steps) for t, cells in enumerate(trail[:-1]) if cells[i] == self.prey),
+                 steps) for i in range(n)]
 
     def window(self, p):
         v = self.vision
@@ -107,7 +116,8 @@ def play(ep, shared, delay=1):
 
 def play_traced(ep, shared, delay=1):
     """`play`, also returning (moves until the first predator is on the prey, the predators'
-    cells then; all the steps and the last cells when no predator got there)."""
+    cells then; all the steps and the last cells when no predator got there) and each predator's
+    arrival (the moves until it is on the prey; the episode's steps if it never is)."""
     n = len(ep.starts)
     pos = list(ep.starts)
     on_prey = [False] * n
@@ -115,6 +125,7 @@ def play_traced(ep, shared, delay=1):
     seen_at = [{} for _ in range(n)]  # seen_at[a][cell]: the first step the cell was in a's window
     found = [NEVER] * n  # the first step at which the prey was in a's window
     first = None
+    arrivals = [ep.max_steps] * n
     for t in range(ep.max_steps):
         for a in range(n):
             w = ep.window(pos[a])
@@ -143,11 +154,12 @@ def play_traced(ep, shared, delay=1):
             moves[a] = toward(pos[a], target)
         pos = moves
         on_prey = [p == ep.prey for p in pos]
+        arrivals = [min(s, t + 1) if on else s for s, on in zip(arrivals, on_prey)]
         if any(on_prey) and first is None:
             first = (t + 1, list(pos))
         if all(on_prey):
-            return t + 1, True, first
-    return ep.max_steps, False, first or (ep.max_steps, list(pos))
+            return t + 1, True, first, arrivals
+    return ep.max_steps, False, first or (ep.max_steps, list(pos)), arrivals
 
 
 def oracle(ep):
@@ -157,41 +169,44 @@ def oracle(ep):
 
 def oracle_traced(ep):
     """`oracle`, also returning (moves until the first predator is on the prey, the predators'
-    cells then), as `play_traced` does."""
+    cells then) and each predator's arrival, as `play_traced` does."""
     dists = [manhattan(p, ep.prey) for p in ep.starts]
     steps = max(dists)
     t = min(min(dists), ep.max_steps)
     cells = list(ep.starts)
     for _ in range(t):
         cells = [toward(p, ep.prey) for p in cells]
+    arrivals = [min(d, ep.max_steps) for d in dists]
     if steps > ep.max_steps:
-        return ep.max_steps, False, (t, cells)
-    return steps, True, (t, cells)
+        return ep.max_steps, False, (t, cells), arrivals
+    return steps, True, (t, cells), arrivals
 
 
 def evaluate(files, gates=None):
     """{policy: [sums of steps taken, success, find, gather, gather_bound, gather - gather_bound
-    over the successful episodes]} over the replay files (see `phases`). A `gates` dict, if
+    over the successful episodes, mean arrival]} over the replay files (see `phases`). A `gates` dict, if
     given, receives the learnt policy's [open, decisions] counts per role (Episode.gates)."""
-    out = {k: [0.0] * 6 for k in POLICIES}
+    out = {k: [0.0] * 7 for k in POLICIES}
     for path in files:
         with open(path) as f:
             ep = Episode([json.loads(line) for line in f])
         if gates is not None:
             for role, counts in ep.gates.items():
                 gates[role] = [g + c for g, c in zip(gates.get(role, (0, 0)), counts)]
-        results = {"learnt": (ep.learnt_steps, ep.learnt_success, ep.learnt_first),
+        results = {"learnt": (ep.learnt_steps, ep.learnt_success, ep.learnt_first,
+                              ep.learnt_arrivals),
                    "search": play_traced(ep, False), "shared": play_traced(ep, True),
                    "shared_same_step": play_traced(ep, True, delay=0),
                    "oracle": oracle_traced(ep)}
-        for k, (steps, ok, first) in results.items():
+        for k, (steps, ok, first, arrivals) in results.items():
             find, gather, bound = phases(ep, steps, first)
-            for i, v in enumerate((steps, ok, find, gather, bound, (gather - bound) * ok)):
+            arrival = sum(arrivals) / len(arrivals)
+            for i, v in enumerate((steps, ok, find, gather, bound, (gather - bound) * ok, arrival)):
                 out[k][i] += v
     return out
 
 
-PHASES = ("find", "gather", "gather_bound", "gather_excess")
+PHASES = ("find", "gather", "gather_bound", "gather_excess", "arrival")
 
 
 def main():

@@ -71,17 +71,21 @@ class PredatorPreyReferenceTest(unittest.TestCase):
         # Search: A arrives at move 6 with B on (2,2) (its walk above), 2 moves from the prey.
         # Oracle: A arrives after 2 moves, B then on (2,2) after moving down twice.
         ep = episode([(0, 0), (0, 2)], (2, 0))
-        for (steps, _, first), want in [
-                (pp_reference.play_traced(ep, True), (4, 2, 2)),
-                (pp_reference.play_traced(ep, True, delay=0), (4, 0, 0)),
-                (pp_reference.play_traced(ep, False), (6, 2, 2)),
-                (pp_reference.oracle_traced(ep), (2, 2, 2))]:
+        # Arrivals (A, B): shared 4 and 6, same step 4 and 4, search 6 and 8 (the walks of
+        # test_messages_and_their_delay), oracle 2 and 4 (the distances).
+        for (steps, _, first, arrivals), want, want_arrivals in [
+                (pp_reference.play_traced(ep, True), (4, 2, 2), [4, 6]),
+                (pp_reference.play_traced(ep, True, delay=0), (4, 0, 0), [4, 4]),
+                (pp_reference.play_traced(ep, False), (6, 2, 2), [6, 8]),
+                (pp_reference.oracle_traced(ep), (2, 2, 2), [2, 4])]:
             self.assertEqual(pp_reference.phases(ep, steps, first), want)
+            self.assertEqual(arrivals, want_arrivals)
         # Nobody arrives in 3 moves: every step is the search, none is left to gather, and the
         # predator ends on (1,2) (the sweep of the first test), 1 move from the prey.
         ep = episode([(0, 0)], (2, 2), max_steps=3)
-        steps, ok, first = pp_reference.play_traced(ep, False)
+        steps, ok, first, arrivals = pp_reference.play_traced(ep, False)
         self.assertEqual((steps, ok, pp_reference.phases(ep, steps, first)), (3, False, (3, 0, 1)))
+        self.assertEqual(arrivals, [3])
 
     def test_phases_of_the_learnt_policy(self):
         # A is on the prey (2,0) after 2 moves, B then on (0,0), 2 moves away; the episode ends
@@ -91,6 +95,7 @@ class PredatorPreyReferenceTest(unittest.TestCase):
                             [(2, 0), (1, 1)]], final=[(2, 0), (2, 0)])
         self.assertEqual(ep.learnt_first, (2, [(2, 0), (0, 0)]))
         self.assertEqual(pp_reference.phases(ep, 5.0, ep.learnt_first), (2, 3.0, 2))
+        self.assertEqual(ep.learnt_arrivals, [2, 5])
         # Everyone arrives on the last move, which has no step row of its own: the footer's cells.
         ep = episode([(1, 0)], (2, 0), learnt_steps=1.0, final=[(2, 0)])
         self.assertEqual(ep.learnt_first, (1, [(2, 0)]))
@@ -119,7 +124,9 @@ class PredatorPreyReferenceTest(unittest.TestCase):
         self.assertEqual(res["oracle"], {"steps_taken": 4.0, "success": 1.0})
         # The learnt policy's phases of the episode of test_phases_of_the_learnt_policy, and of
         # the same start failed: B never reaches the prey, so its gather of 18 is cut by the
-        # limit and left out of gather_excess, the mean over successful episodes.
+        # limit and left out of gather_excess, the mean over successful episodes. Arrivals: A
+        # after 2 moves in both, B after 5 (the footer's cells, after the last move) and never
+        # (counted as the 20 steps): (2 + 5) / 2 and (2 + 20) / 2, so 7.25. Shared play: 4 and 6.
         trail = [[(1, 0), (0, 1)], [(2, 0), (0, 0)]]
         with tempfile.TemporaryDirectory() as d:
             for k, r in enumerate([
@@ -134,10 +141,10 @@ class PredatorPreyReferenceTest(unittest.TestCase):
         res = json.loads(out)
         self.assertEqual(res["learnt"], {"steps_taken": 12.5, "success": 0.5, "find": 2.0,
                                          "gather": 10.5, "gather_bound": 2.0,
-                                         "gather_excess": 1.0})
+                                         "gather_excess": 1.0, "arrival": 7.25})
         self.assertEqual(res["shared"], {"steps_taken": 6.0, "success": 1.0, "find": 4.0,
                                          "gather": 2.0, "gather_bound": 2.0,
-                                         "gather_excess": 0.0})
+                                         "gather_excess": 0.0, "arrival": 5.0})
 
     def test_gates_by_role(self):
         # Two predators and a prey slot over three step rows: predator A open at t = 0, 1, 2,
