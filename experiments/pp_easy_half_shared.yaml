@@ -8,6 +8,9 @@
 # the metric on easy agree"); fully shared returns found the prey sooner but gathered slower at
 # 5000 updates (9.31 steps against 8.98). This probe asks whether half-shared returns keep the
 # gathering and shorten the search.
+# Result (session 39): seed 1 only, 8.89 steps (98.2% success) against 8.58: faster at first
+# (9.69 training steps over updates 2050-3000 against 11.97), the same plateau at the end; the
+# prey found later (6.47 steps against 6.14). Seeds 2-3 not run.
 # About 17 minutes of one core per run. Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_easy_half_shared.yaml --threads 1 --seeds 1
 #   python3 scripts/pp_table.py results/runs/pp_easy_half_shared

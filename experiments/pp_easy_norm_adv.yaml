@@ -5,6 +5,9 @@
 # for the greedy search with perfect messages; results/predator_prey.md, "The reward and the metric
 # on easy agree"), a local optimum of the learning; this probe asks whether a better-scaled policy
 # gradient leaves it.
+# Result (session 39): seed 1 only, 8.87 steps (97.9% success) against 8.58: faster at first
+# (10.42 training steps over updates 2050-3000 against 11.97), the same plateau at the end; the
+# prey found later (6.57 steps against 6.14). Seeds 2-3 not run.
 # About 17 minutes of one core per run. Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_easy_norm_adv.yaml --threads 1 --seeds 1
 #   python3 scripts/pp_table.py results/runs/pp_easy_norm_adv
