@@ -91,6 +91,9 @@ def plan(grid, starts, beam, max_steps, objective="steps"):
     def plus(a, b):
         return a[0] + b[0], a[1] + b[1]
 
+    # Past the limit every cell left costs every predator max_steps.
+    left_cost = cost((max_steps,) * npred, 0)
+
     start = tuple(sorted(starts))
     # A plan: (lower bound, cost so far, cells, unseen cells as a bit set); costs are integer
     # pairs (objective, the other), compared in that order.
@@ -108,9 +111,9 @@ def plan(grid, starts, beam, max_steps, objective="steps"):
                 for q in hit:
                     c = plus(c, cost(d[q], t))
                 left = unseen & ~sum(1 << q for q in hit)
-                if not left or t >= max_steps:  # past the limit every cell left costs max_steps
-                    m = max_steps * bin(left).count("1")
-                    done = plus(c, (m * (npred if order[0] else 1), m * (npred if order[1] else 1)))
+                if not left or t >= max_steps:
+                    k = bin(left).count("1")
+                    done = plus(c, (k * left_cost[0], k * left_cost[1]))
                     best = done if best is None else min(best, done)
                     continue
                 key = (moved, left)
@@ -120,9 +123,8 @@ def plan(grid, starts, beam, max_steps, objective="steps"):
         frontier = sorted(kept.values())[:beam]
         if best is not None and (not frontier or frontier[0][0] >= best):
             break
-    n = len(cand)
-    steps, summed = (best[0], best[1]) if order[0] == 0 else (best[1], best[0])
-    return steps / n, summed / n / npred
+    steps, summed = best if objective == "steps" else best[::-1]
+    return steps / len(cand), summed / len(cand) / npred
 
 
 def _joint_moves(grid, pos):

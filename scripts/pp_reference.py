@@ -184,8 +184,9 @@ def oracle_traced(ep):
 
 def evaluate(files, gates=None):
     """{policy: [sums of steps taken, success, find, gather, gather_bound, gather - gather_bound
-    over the successful episodes, mean arrival]} over the replay files (see `phases`). A `gates` dict, if
-    given, receives the learnt policy's [open, decisions] counts per role (Episode.gates)."""
+    over the successful episodes, mean arrival]} over the replay files (see `phases`). A `gates`
+    dict, if given, receives the learnt policy's [open, decisions] counts per role
+    (Episode.gates)."""
     out = {k: [0.0] * 7 for k in POLICIES}
     for path in files:
         with open(path) as f:
