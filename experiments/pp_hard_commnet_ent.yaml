@@ -7,9 +7,9 @@
 # (experiments/pp_hard_long_warm_others.yaml; paper 76.5). This spec completes the hard column of
 # Table 5 with one recipe for every method.
 # About 1.7 hours of one core per run (0.86 s per update without the bonus): resumable, commit its
-# checkpoints before stopping. Status (session 39): seeds 1 and 2 stopped with SIGINT at update
-# 2100, still at 80 training steps (0% success; without the bonus CommNet also stays near 80 this
-# early); checkpoints committed, the sweep resumes them.
+# checkpoints before stopping. Status (session 40): seed 1 stopped with SIGINT at update 2500,
+# seed 2 at 2300, still at 80 training steps (0% success; without the bonus CommNet also stays
+# near 80 this early); checkpoints committed, the sweep resumes them.
 # Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_hard_commnet_ent.yaml --threads 1
 #   python3 scripts/pp_windows.py --window 600 results/runs/pp_hard_commnet_ent/*/seed_*
