@@ -496,3 +496,36 @@ TEST(Cli, TrainRefusesARunDirectoryInUse) {
 
 }  // namespace
 }  // namespace tarmac
+
+TEST(Cli, PpPlanPrintsTheProvenPlanAsJson) {
+  // Hand-worked in pp_plan_test.cpp: on a 2x2 grid the two predators meet
+  // on one prey cell, then walk round to the other: 1 + 3 over 2 cells.
+  ScratchDir scratch;
+  const CommandResult r = RunCli(
+      "pp-plan --dim 2 --predators 2 --start 0,3 --exact 1000 --json", scratch);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_DOUBLE_EQ(j["exact_plan"]["expected_steps"].get<double>(), 2.0);
+  EXPECT_TRUE(j["exact_plan"]["optimal"].get<bool>());
+  EXPECT_EQ(j["exact_plan"]["cells"].size(), 4u);
+  // Every start of a 2x2 grid with one predator: sweeps of 1 + 2 + 3.
+  const CommandResult all =
+      RunCli("pp-plan --dim 2 --predators 1 --exact 1000 --json", scratch);
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const auto a = nlohmann::json::parse(all.out);
+  EXPECT_EQ(a["start_sets"].get<int>(), 4);
+  EXPECT_EQ(a["start_classes"].get<int>(), 1);
+  EXPECT_DOUBLE_EQ(a["best_mean_steps"].get<double>(), 2.0);
+  EXPECT_EQ(a["proven_start_sets"].get<int>(), 4);
+}
+
+TEST(Cli, PpPlanRefusesBadStarts) {
+  ScratchDir scratch;
+  const CommandResult twice = RunCli("pp-plan --start 0,0,1", scratch);
+  EXPECT_NE(twice.exit_code, 0);
+  EXPECT_TRUE(Contains(twice.err, "start cell 0 is given twice")) << twice.err;
+  const CommandResult count = RunCli("pp-plan --start 0,1", scratch);
+  EXPECT_NE(count.exit_code, 0);
+  EXPECT_TRUE(Contains(count.err, "2 cells for 3 predators")) << count.err;
+  EXPECT_TRUE(count.out.empty()) << count.out;
+}

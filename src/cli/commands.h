@@ -36,6 +36,9 @@ void add_analyze_command(CLI::App& app);
 void add_shapes_image_command(CLI::App& app);
 // `tarmac house-view --seed S --out F.png`: one house and the agents' views.
 void add_house_view_command(CLI::App& app);
+// `tarmac pp-plan [--start CELLS] [--beam N] [--exact NODES]`: the planned
+// joint search of easy Predator-Prey.
+void add_pp_plan_command(CLI::App& app);
 
 }  // namespace tarmac::cli
 

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   tarmac::cli::add_analyze_command(app);
   tarmac::cli::add_shapes_image_command(app);
   tarmac::cli::add_house_view_command(app);
+  tarmac::cli::add_pp_plan_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
