@@ -171,6 +171,96 @@ TEST(PpPlan, ExactSearchAndWideBeamMatchEveryJointPathOnSmallGrids) {
   }
 }
 
+// Summed steps of one joint path (path[t][i]: predator i after t moves) with
+// views heard `delay` steps late, by the rules of PlanGrid::message_delay.
+int64_t path_steps(const PlanGrid& g, const std::vector<std::vector<int>>& path,
+                   uint64_t prey, int delay) {
+  auto dist = [&g](int p, int q) {
+    return std::abs(p / g.dim - q / g.dim) + std::abs(p % g.dim - q % g.dim);
+  };
+  int64_t total = 0;
+  for (uint64_t u = prey; u; u &= u - 1) {
+    const int q = __builtin_ctzll(u);
+    int cost = g.max_steps;
+    for (size_t t = 1; t < path.size(); ++t) {
+      const auto& at = path[t];
+      if (std::find(at.begin(), at.end(), q) == at.end()) continue;
+      int far = 0;
+      bool all = true;
+      for (size_t i = 0; i < at.size(); ++i) {
+        all &= at[i] == q;
+        if (delay == 0) far = std::max(far, dist(at[i], q));
+        if (delay == 1 && at[i] != q && t + 1 < path.size())
+          far = std::max(far, dist(path[t + 1][i], q));
+      }
+      const int when = static_cast<int>(t) + (delay == 1 && !all ? 1 : 0);
+      cost = std::min(when + far, g.max_steps);
+      break;
+    }
+    total += cost;
+  }
+  return total;
+}
+
+TEST(PpPlan, OneStepLateViewsMatchEveryJointPath) {
+  // Every joint path of max_steps moves (with the limit, later moves cannot
+  // matter), each predator's moves enumerated separately.
+  const int d[5][2] = {{-1, 0}, {0, 1}, {1, 0}, {0, -1}, {0, 0}};
+  std::mt19937 rng(11);
+  const int cases[][3] = {{2, 2, 4}, {3, 2, 4}, {3, 3, 3}};
+  int later = 0;  // starts where hearing late costs steps
+  for (const auto& c : cases) {
+    const int dim = c[0], n = c[1];
+    PlanGrid grid{dim, c[2], 1};
+    for (int trial = 0; trial < 3; ++trial) {
+      std::vector<int> cells(dim * dim);
+      for (int i = 0; i < dim * dim; ++i) cells[i] = i;
+      std::shuffle(cells.begin(), cells.end(), rng);
+      const std::vector<int> starts(cells.begin(), cells.begin() + n);
+      const uint64_t prey = prey_set(dim, starts);
+      int64_t truth = -1, same_step = -1;
+      const int moves = grid.max_steps * n;
+      std::vector<int> choice(moves, 0);
+      while (true) {
+        std::vector<std::vector<int>> path(1, starts);
+        for (int t = 0; t < grid.max_steps; ++t) {
+          std::vector<int> next(n);
+          for (int i = 0; i < n; ++i) {
+            const int p = path.back()[i];
+            const auto& m = d[choice[t * n + i]];
+            next[i] = std::clamp(p / dim + m[0], 0, dim - 1) * dim +
+                      std::clamp(p % dim + m[1], 0, dim - 1);
+          }
+          path.push_back(next);
+        }
+        const int64_t late = path_steps(grid, path, prey, 1);
+        const int64_t now = path_steps(grid, path, prey, 0);
+        if (truth < 0 || late < truth) truth = late;
+        if (same_step < 0 || now < same_step) same_step = now;
+        int k = moves - 1;
+        while (k >= 0 && choice[k] == 4) choice[k--] = 0;
+        if (k < 0) break;
+        ++choice[k];
+      }
+      SCOPED_TRACE(testing::Message()
+                   << "dim " << dim << ", " << n << " predators, limit " << c[2]
+                   << ", trial " << trial);
+      JointPlan e = exact_joint_search(grid, starts, JointPlan{}, 50'000'000);
+      ASSERT_TRUE(e.optimal);
+      EXPECT_EQ(e.total_steps, truth);
+      EXPECT_EQ(beam_joint_search(grid, starts, 20000).total_steps, truth);
+      EXPECT_GE(beam_joint_search(grid, starts, 1).total_steps, truth);
+      // Hearing late never helps.
+      EXPECT_EQ(
+          beam_joint_search(PlanGrid{dim, c[2], 0}, starts, 20000).total_steps,
+          same_step);
+      EXPECT_GE(truth, same_step);
+      later += truth > same_step;
+    }
+  }
+  EXPECT_GT(later, 0);
+}
+
 TEST(PpPlan, BoundNeverExceedsTheBestRemainingCost) {
   std::mt19937 rng(3);
   PlanGrid grid{3, 8};
@@ -235,6 +325,8 @@ TEST(PpPlan, BadInputIsRefusedWithItsReason) {
   EXPECT_THROW(beam_joint_search(PlanGrid{9, 20}, {0}, 10),
                std::invalid_argument);
   EXPECT_THROW(start_classes(5, 0), std::invalid_argument);
+  EXPECT_THROW(beam_joint_search(PlanGrid{5, 20, 2}, {0, 1, 2}, 10),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -55,6 +55,7 @@ void run_one(const PlanArgs& a) {
   if (a.json) {
     nlohmann::ordered_json j = {{"dim", a.grid.dim},
                                 {"max_steps", a.grid.max_steps},
+                                {"message_delay", a.grid.message_delay},
                                 {"start", a.start},
                                 {"beam", a.beam},
                                 {"beam_plan", plan_json(beam)}};
@@ -105,6 +106,7 @@ void run_all(const PlanArgs& a) {
     nlohmann::ordered_json j = {{"dim", a.grid.dim},
                                 {"predators", a.predators},
                                 {"max_steps", a.grid.max_steps},
+                                {"message_delay", a.grid.message_delay},
                                 {"beam", a.beam},
                                 {"exact_nodes", a.exact_nodes},
                                 {"start_sets", weight},
@@ -147,6 +149,11 @@ void add_pp_plan_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--max-steps", a->grid.max_steps, "episode step limit")
       ->check(positive_int())
+      ->capture_default_str();
+  cmd->add_option("--message-delay", a->grid.message_delay,
+                  "0: every view heard at the same step (2-round, same-step "
+                  "rounds); 1: heard one step late (1 round, eq. 4)")
+      ->check(CLI::Range(0, 1))
       ->capture_default_str();
   cmd->add_option("--beam", a->beam, "plans kept per step")
       ->check(positive_int())

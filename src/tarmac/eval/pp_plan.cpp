@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 
 namespace tarmac {
@@ -24,6 +25,8 @@ class Planner {
  public:
   Planner(const PlanGrid& grid, int predators)
       : grid_(grid), n_(predators), cells_(grid.dim * grid.dim) {
+    if (grid.message_delay < 0 || grid.message_delay > 1)
+      throw std::invalid_argument("pp plan: message_delay must be 0 or 1");
     if (grid.dim < 1 || cells_ > 64)
       throw std::invalid_argument("pp plan: dim must be 1..8 (a 64-cell set)");
     if (predators < 1 || predators > kMaxPredators)
@@ -55,8 +58,10 @@ class Planner {
   int max_steps() const { return grid_.max_steps; }
   int dist(int p, int q) const { return dist_[p * cells_ + q]; }
 
-  // Every sorted set of cells the predators on `pos` can stand on after one
-  // move, without repeats.
+  // Every joint move of the predators on `pos`: entry i is predator i's next
+  // cell. Without a message delay only the set of cells matters, so each set
+  // comes once, sorted; with it, which predator went where matters for the
+  // cells found at this step, so every assignment comes.
   std::vector<Cells> joint_moves(const Cells& pos) const {
     std::vector<Cells> out(1, Cells{});
     for (int i = 0; i < n_; ++i) {
@@ -70,6 +75,7 @@ class Planner {
         }
       out.swap(grown);
     }
+    if (grid_.message_delay) return out;
     for (Cells& o : out) std::sort(o.begin(), o.begin() + n_);
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -78,45 +84,69 @@ class Planner {
 
   // steps(q) of a prey cell first covered after t moves, the predators then
   // on `pos`.
-  int cost(const Cells& pos, int q, int t) const {
+  int cost_at(const Cells& pos, int q, int t) const {
     int far = 0;
     for (int i = 0; i < n_; ++i) far = std::max(far, dist(pos[i], q));
     return std::min(t + far, grid_.max_steps);
   }
 
-  // Cells of `pos` newly covered (bits of `unseen`), and their summed cost.
-  void cover(const Cells& pos, int t, uint64_t unseen, uint64_t* hit,
-             int64_t* cost_sum) const {
-    *hit = 0;
-    *cost_sum = 0;
-    for (int i = 0; i < n_; ++i) {
-      const uint64_t bit = uint64_t{1} << pos[i];
-      if ((unseen & bit) && !(*hit & bit)) {
-        *hit |= bit;
-        *cost_sum += cost(pos, pos[i], t);
-      }
-    }
-  }
-
-  // A plan moved onto `pos` at step t: the cells left unseen, its cost so
-  // far, and whether it is complete (nothing left, or the step limit), in
-  // which case `total` adds max_steps for every cell never covered.
+  // A plan at step t - 1 on `from` with `pending` cells found there (message
+  // delay 1), moved by `move` (entry i: predator i's cell) at step t: the
+  // cells left unseen and found-but-unpriced, its cost so far, and whether it
+  // is complete (nothing left, or the step limit), in which case `total` adds
+  // max_steps for every cell never covered. `pos` is the sorted move.
   struct Step {
+    Cells pos;
     uint64_t left;
+    uint64_t pending;
     int64_t cost;
     bool complete;
     int64_t total;
   };
-  Step extend(const Cells& pos, int t, uint64_t unseen, int64_t cost) const {
-    uint64_t hit;
-    int64_t gained;
-    cover(pos, t, unseen, &hit, &gained);
-    Step s{unseen & ~hit, cost + gained, false, 0};
-    s.complete = !s.left || t == grid_.max_steps;
+  Step extend(const Cells& from, const Cells& move, int t, uint64_t unseen,
+              uint64_t pending, int64_t cost) const {
+    const int limit = grid_.max_steps;
+    Step s{move, unseen, 0, cost, false, 0};
+    // Cells found at t - 1: the others heard of it only now, after this
+    // step's blind move; the finders stay on it.
+    for (uint64_t u = pending; u; u &= u - 1) {
+      const int q = __builtin_ctzll(u);
+      int far = 0;
+      for (int i = 0; i < n_; ++i)
+        if (from[i] != q) far = std::max(far, dist(move[i], q));
+      s.cost += std::min(t + far, limit);
+    }
+    for (int i = 0; i < n_; ++i) {
+      const int q = move[i];
+      const uint64_t bit = uint64_t{1} << q;
+      if (!(s.left & bit)) continue;
+      s.left &= ~bit;
+      bool all_there = true;
+      for (int j = 0; j < n_; ++j) all_there &= move[j] == q;
+      if (grid_.message_delay && !all_there && t < limit) {
+        s.pending |= bit;
+      } else {
+        s.cost += cost_at(move, q, t);
+      }
+    }
+    std::sort(s.pos.begin(), s.pos.begin() + n_);
+    s.complete = (!s.left && !s.pending) || t == limit;
     if (s.complete)
-      s.total =
-          s.cost + int64_t{__builtin_popcountll(s.left)} * grid_.max_steps;
+      s.total = s.cost + int64_t{__builtin_popcountll(s.left)} * limit;
     return s;
+  }
+
+  // Least cost of the cells found at step t and not yet priced: each
+  // predator not on such a cell is at least its distance from it.
+  int64_t pending_bound(const Cells& pos, int t, uint64_t pending) const {
+    int64_t sum = 0;
+    for (uint64_t u = pending; u; u &= u - 1) {
+      const int q = __builtin_ctzll(u);
+      int far = 0;
+      for (int i = 0; i < n_; ++i) far = std::max(far, dist(pos[i], q));
+      sum += std::min(t + far, grid_.max_steps);
+    }
+    return sum;
   }
 
   int64_t bound(const Cells& pos, int t, uint64_t unseen) const {
@@ -194,6 +224,7 @@ uint64_t prey_cells_of(const PlanGrid& grid, const std::vector<int>& starts) {
 
 struct BeamNode {
   uint64_t unseen;
+  uint64_t pending;  // found at this step, priced at the next (delay 1)
   Cells pos;
   int64_t cost;   // summed steps of the cells covered so far
   int64_t score;  // cost plus the bound on the rest
@@ -219,7 +250,7 @@ JointPlan beam_joint_search(const PlanGrid& grid,
   out.prey_cells = __builtin_popcountll(prey);
 
   std::vector<std::vector<BeamNode>> kept;
-  kept.push_back({{prey, to_cells(starts), 0,
+  kept.push_back({{prey, 0, to_cells(starts), 0,
                    planner.bound(to_cells(starts), 0, prey), -1}});
   int64_t best = kNoPlan;
   int best_step = 0, best_parent = -1;
@@ -229,40 +260,43 @@ JointPlan beam_joint_search(const PlanGrid& grid,
     const auto& frontier = kept.back();
     for (int idx = 0; idx < static_cast<int>(frontier.size()); ++idx) {
       const BeamNode& node = frontier[idx];
-      for (const Cells& moved : planner.joint_moves(node.pos)) {
-        const Planner::Step s =
-            planner.extend(moved, t, node.unseen, node.cost);
+      for (const Cells& move : planner.joint_moves(node.pos)) {
+        const Planner::Step s = planner.extend(node.pos, move, t, node.unseen,
+                                               node.pending, node.cost);
         ++out.expanded;
         if (s.complete) {
           if (s.total < best) {
             best = s.total;
             best_step = t;
             best_parent = idx;
-            best_cells = moved;
+            best_cells = s.pos;
           }
           continue;
         }
-        cand.push_back({s.left, moved, s.cost, 0, idx});
+        cand.push_back({s.left, s.pending, s.pos, s.cost, 0, idx});
       }
     }
-    // Same cells and unseen set: only the cheapest can lead to the best plan.
+    // Same cells, unseen and pending sets: only the cheapest can lead to the
+    // best plan.
+    auto key = [](const BeamNode& a) {
+      return std::make_tuple(a.pos, a.unseen, a.pending);
+    };
     std::sort(cand.begin(), cand.end(),
-              [](const BeamNode& a, const BeamNode& b) {
-                if (a.pos != b.pos) return a.pos < b.pos;
-                if (a.unseen != b.unseen) return a.unseen < b.unseen;
+              [&key](const BeamNode& a, const BeamNode& b) {
+                if (key(a) != key(b)) return key(a) < key(b);
                 return a.cost < b.cost;
               });
     cand.erase(std::unique(cand.begin(), cand.end(),
-                           [](const BeamNode& a, const BeamNode& b) {
-                             return a.pos == b.pos && a.unseen == b.unseen;
+                           [&key](const BeamNode& a, const BeamNode& b) {
+                             return key(a) == key(b);
                            }),
                cand.end());
     for (BeamNode& c : cand)
-      c.score = c.cost + planner.bound(c.pos, t, c.unseen);
-    auto by_score = [](const BeamNode& a, const BeamNode& b) {
+      c.score = c.cost + planner.bound(c.pos, t, c.unseen) +
+                planner.pending_bound(c.pos, t, c.pending);
+    auto by_score = [&key](const BeamNode& a, const BeamNode& b) {
       if (a.score != b.score) return a.score < b.score;
-      if (a.pos != b.pos) return a.pos < b.pos;
-      return a.unseen < b.unseen;
+      return key(a) < key(b);
     };
     if (static_cast<int>(cand.size()) > beam) {
       std::nth_element(cand.begin(), cand.begin() + beam, cand.end(), by_score);
@@ -296,7 +330,7 @@ class BranchAndBound {
     best_ = upper;
     best_path_ = std::move(upper_path);
     path_.assign(1, start);
-    visit(start, 0, prey, 0);
+    visit(start, 0, prey, 0, 0);
   }
 
   int64_t best() const { return best_; }
@@ -307,38 +341,42 @@ class BranchAndBound {
  private:
   struct Child {
     int64_t score, cost;
-    uint64_t left;
+    uint64_t left, pending;
     Cells pos;
   };
 
-  void visit(const Cells& pos, int t, uint64_t unseen, int64_t cost) {
+  void visit(const Cells& pos, int t, uint64_t unseen, uint64_t pending,
+             int64_t cost) {
     const int step = t + 1;
     std::vector<Child> children;
-    for (const Cells& moved : planner_.joint_moves(pos)) {
+    for (const Cells& move : planner_.joint_moves(pos)) {
       if (++expanded_ > limit_) {
         aborted_ = true;
         return;
       }
-      const Planner::Step s = planner_.extend(moved, step, unseen, cost);
+      const Planner::Step s =
+          planner_.extend(pos, move, step, unseen, pending, cost);
       if (s.complete) {
         if (s.total < best_) {
           best_ = s.total;
           best_path_ = path_;
-          best_path_.push_back(moved);
+          best_path_.push_back(s.pos);
         }
         continue;
       }
-      const int64_t score = s.cost + planner_.bound(moved, step, s.left);
+      const int64_t score = s.cost + planner_.bound(s.pos, step, s.left) +
+                            planner_.pending_bound(s.pos, step, s.pending);
       if (score >= best_) continue;
-      children.push_back({score, s.cost, s.left, moved});
+      children.push_back({score, s.cost, s.left, s.pending, s.pos});
     }
     std::sort(children.begin(), children.end(),
               [](const Child& a, const Child& b) { return a.score < b.score; });
     for (const Child& ch : children) {
       if (aborted_) return;
       if (ch.score >= best_) break;
-      // A cheaper way to the same step, cells and unseen set was explored.
-      const Key key{ch.left, ch.pos, step};
+      // A cheaper way to the same step, cells, unseen and pending sets was
+      // explored.
+      const Key key{ch.left, ch.pending, ch.pos, step};
       auto it = seen_.find(key);
       if (it != seen_.end() && it->second <= ch.cost) continue;
       if (it != seen_.end()) {
@@ -347,22 +385,23 @@ class BranchAndBound {
         seen_.emplace(key, ch.cost);
       }
       path_.push_back(ch.pos);
-      visit(ch.pos, step, ch.left, ch.cost);
+      visit(ch.pos, step, ch.left, ch.pending, ch.cost);
       path_.pop_back();
     }
   }
 
   struct Key {
-    uint64_t unseen;
+    uint64_t unseen, pending;
     Cells pos;
     int step;
     bool operator==(const Key& o) const {
-      return unseen == o.unseen && pos == o.pos && step == o.step;
+      return unseen == o.unseen && pending == o.pending && pos == o.pos &&
+             step == o.step;
     }
   };
   struct KeyHash {
     size_t operator()(const Key& k) const {
-      uint64_t h = k.unseen * 0x9E3779B97F4A7C15ull;
+      uint64_t h = (k.unseen * 0x9E3779B97F4A7C15ull) ^ k.pending;
       for (uint8_t c : k.pos) h = (h ^ c) * 0x100000001B3ull;
       return static_cast<size_t>(h ^ (static_cast<uint64_t>(k.step) << 56));
     }

@@ -13,6 +13,8 @@
 // start, where the environment's reset puts the prey uniformly. This is a
 // bound for every learnt policy of the easy preset: none sees more than these
 // views (scripts/pp_plan.py is the same model in Python, with a weaker bound).
+// PlanGrid::message_delay = 1 prices the same plans for views heard one step
+// late (1-round models), a bound for those.
 #ifndef TARMAC_EVAL_PP_PLAN_H_
 #define TARMAC_EVAL_PP_PLAN_H_
 
@@ -26,6 +28,13 @@ namespace tarmac {
 struct PlanGrid {
   int dim = 5;         // the grid is dim x dim, cells r * dim + c
   int max_steps = 20;  // the episode's step limit
+  // 0: every view is heard at the same step (2-round models with same-step
+  // rounds, IC3Net's comm passes). 1: views are heard one step late, as with
+  // one round (the paper's eq. 4, a message of step t read at t + 1): the
+  // predators not on a cell found after t moves make move t + 1 unaware, so it
+  // costs min(t + 1 + max_j dist(p_j(t + 1), q), max_steps) over those
+  // predators, or t if every predator is on it.
+  int message_delay = 0;
 };
 
 // A joint search and its cost.
