@@ -70,7 +70,8 @@ int64_t remaining_steps_bound(const PlanGrid& grid,
 
 // The best joint search found by a beam search over joint moves: at each step
 // every kept plan is extended by every joint move, plans reaching the same
-// cells with the same unseen set keep the cheapest, and the `beam` plans of
+// cells with the same unseen set (and, with a message delay, the same cells
+// found but not yet priced) keep the cheapest, and the `beam` plans of
 // lowest cost so far plus remaining_steps_bound() are kept. `starts` are
 // distinct cell indices. The result is the cost of a plan that exists, so an
 // upper bound on the best one.
@@ -80,8 +81,8 @@ JointPlan beam_joint_search(const PlanGrid& grid,
 // The best joint search, by depth-first branch and bound from the plan of
 // `upper` (a beam_joint_search result, or an empty plan), pruning with
 // remaining_steps_bound() and a table of the cheapest cost seen for each
-// (step, cells, unseen set). Stops after `node_limit` partial plans; the
-// result has `optimal` set only if the search finished.
+// (step, cells, unseen and unpriced sets). Stops after `node_limit` partial
+// plans; the result has `optimal` set only if the search finished.
 JointPlan exact_joint_search(const PlanGrid& grid,
                              const std::vector<int>& starts,
                              const JointPlan& upper, int64_t node_limit);
