@@ -309,11 +309,9 @@ TEST(PpPlan, StartClassesCoverEveryStartOnce) {
         direct += spread({a, b, c});
         ++sets;
       }
-  int calls = 0;
-  const double mean = mean_over_starts(
-      5, 3, spread, [&calls](int done, int all) { calls = done; });
-  EXPECT_NEAR(mean, direct / sets, 1e-9);
-  EXPECT_EQ(calls, static_cast<int>(classes.size()));
+  double weighted = 0;
+  for (const auto& c : classes) weighted += c.count * spread(c.cells);
+  EXPECT_NEAR(weighted / total, direct / sets, 1e-9);
 }
 
 TEST(PpPlan, BadInputIsRefusedWithItsReason) {

@@ -483,20 +483,4 @@ std::vector<StartClass> start_classes(int dim, int predators) {
   return out;
 }
 
-double mean_over_starts(
-    int dim, int predators,
-    const std::function<double(const std::vector<int>&)>& plan_cost,
-    const std::function<void(int, int)>& progress) {
-  const auto classes = start_classes(dim, predators);
-  double sum = 0;
-  int64_t weight = 0;
-  for (size_t i = 0; i < classes.size(); ++i) {
-    sum += classes[i].count * plan_cost(classes[i].cells);
-    weight += classes[i].count;
-    if (progress)
-      progress(static_cast<int>(i + 1), static_cast<int>(classes.size()));
-  }
-  return sum / weight;
-}
-
 }  // namespace tarmac

@@ -19,7 +19,6 @@
 #define TARMAC_EVAL_PP_PLAN_H_
 
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 namespace tarmac {
@@ -98,14 +97,6 @@ struct StartClass {
 // grid's symmetries (plans and their costs are invariant under them). The
 // counts sum to C(dim^2, predators); the reset draws each set equally often.
 std::vector<StartClass> start_classes(int dim, int predators);
-
-// Mean of `plan_cost(cells)` (expected steps of one start) over the reset's
-// start distribution, from start_classes() weighted by their counts;
-// `progress(done, total)` is called after each class when set.
-double mean_over_starts(
-    int dim, int predators,
-    const std::function<double(const std::vector<int>&)>& plan_cost,
-    const std::function<void(int, int)>& progress = nullptr);
 
 }  // namespace tarmac
 
