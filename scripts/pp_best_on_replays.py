@@ -55,7 +55,8 @@ def load_plans(path):
 
 
 def best_steps(ep, plans):
-    """(steps of the best plan of ep's start class on ep's prey cell, whether it is proven)."""
+    """(steps of the best plan of ep's start class on ep's prey cell, whether it is proven, the
+    moves until a predator is on the prey: max_steps when none gets there)."""
     d = ep.dim
     for g in symmetries(d):
         key = tuple(sorted(g(p)[0] * d + g(p)[1] for p in ep.starts))
@@ -71,27 +72,30 @@ def best_steps(ep, plans):
             pos = [divmod(c, d) for c in cells]
             if q in pos:
                 far = max(abs(r - q[0]) + abs(c - q[1]) for r, c in pos)
-                return min(t + far, ep.max_steps), bool(plan["optimal"])
-        return ep.max_steps, bool(plan["optimal"])
+                return min(t + far, ep.max_steps), bool(plan["optimal"]), min(t, ep.max_steps)
+        return ep.max_steps, bool(plan["optimal"]), ep.max_steps
     raise ValueError(f"no class of the plans holds the start {ep.starts}")
 
 
 def compare(files, plans):
-    """{episodes, proven, best, learnt, excess, excess_se, learnt_faster, learnt_slower} over
-    the replay files (means of steps taken; excess = learnt - best, paired)."""
-    best, learnt, proven = [], [], 0
+    """{episodes, proven, best, best_find, best_gather, learnt, excess, excess_se, learnt_faster,
+    learnt_slower} over the replay files (means of steps taken, and of the best plan's moves
+    before and after the first arrival on the prey; excess = learnt - best, paired)."""
+    best, learnt, proven, find = [], [], 0, 0
     for path in files:
         with open(path) as f:
             ep = Episode([json.loads(line) for line in f])
-        steps, ok = best_steps(ep, plans)
+        steps, ok, first = best_steps(ep, plans)
         best.append(steps)
+        find += first
         learnt.append(ep.learnt_steps)
         proven += ok
     n = len(files)
     diff = [a - b for a, b in zip(learnt, best)]
     mean = sum(diff) / n
     sd = math.sqrt(sum((x - mean) ** 2 for x in diff) / (n - 1)) if n > 1 else float("nan")
-    return {"episodes": n, "proven": proven, "best": sum(best) / n, "learnt": sum(learnt) / n,
+    return {"episodes": n, "proven": proven, "best": sum(best) / n, "best_find": find / n,
+            "best_gather": (sum(best) - find) / n, "learnt": sum(learnt) / n,
             "excess": mean, "excess_se": sd / math.sqrt(n),
             "learnt_faster": sum(x < 0 for x in diff) / n,
             "learnt_slower": sum(x > 0 for x in diff) / n}
@@ -112,7 +116,8 @@ def main():
         return
     print(f"{out['episodes']} episodes of {args.replays} "
           f"({out['proven']} with a proven best plan)")
-    print(f"best search {out['best']:.4f} steps, learnt {out['learnt']:.4f}; "
+    print(f"best search {out['best']:.4f} steps (find {out['best_find']:.4f}, gather "
+          f"{out['best_gather']:.4f}), learnt {out['learnt']:.4f}; "
           f"learnt - best {out['excess']:.4f} +- {out['excess_se']:.4f} (SE); learnt faster on "
           f"{100 * out['learnt_faster']:.1f}% of episodes, slower on "
           f"{100 * out['learnt_slower']:.1f}%")

@@ -67,6 +67,9 @@ class PpBestOnReplaysTest(unittest.TestCase):
         out = json.loads(r.stdout)
         self.assertEqual((out["episodes"], out["proven"]), (2, 2))
         self.assertAlmostEqual(out["best"], (4 + 6) / 2)
+        # Found after 2 moves, then 2 to gather; never found: 6 moves of search, none to gather.
+        self.assertAlmostEqual(out["best_find"], (2 + 6) / 2)
+        self.assertAlmostEqual(out["best_gather"], (2 + 0) / 2)
         self.assertAlmostEqual(out["learnt"], 5.0)
         # Differences +1 and -1: mean 0, sample sd sqrt(2), SE sqrt(2) / sqrt(2) = 1.
         self.assertAlmostEqual(out["excess"], 0.0)
