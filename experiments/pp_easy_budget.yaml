@@ -11,8 +11,8 @@
 # tell whether our IC3Net reaches the figure of IC3Net's code at IC3Net's budget. About 0.6-1.2 s
 # per update on one core: resumable, commit the checkpoints before stopping. Status (session 41):
 # the 2-round run finished, 8.24 steps on the 1000 evaluation episodes (1.03 above the proven best
-# search on the same episodes, results/predator_prey.md "At IC3Net's budget"); IC3Net is paused
-# and resumes. Run from the repository root:
+# search on the same episodes, results/predator_prey.md "At IC3Net's budget"); seed 2 of it stopped
+# after update 3150 and IC3Net seed 1 after update 8250; both resume. Run from the repository root:
 #   ./build/tarmac sweep --spec experiments/pp_easy_budget.yaml --threads 1 --seeds 1
 #   python3 scripts/pp_windows.py --window 2000 --gates-from 2500 results/runs/pp_easy_budget/*/seed_1
 out: results/runs/pp_easy_budget

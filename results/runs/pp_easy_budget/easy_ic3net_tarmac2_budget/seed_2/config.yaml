@@ -1,0 +1,55 @@
+seed: 2
+env:
+  name: predator_prey
+  difficulty: easy
+  predators: 0
+  dim: 0
+  vision: -1
+  max_steps: 0
+  mode: mixed
+  on_prey_reward: 0.0
+  prey_comm: false
+model:
+  comm: ic3net_tarmac
+  hidden: 128
+  rnn: gru
+  key_dim: 16
+  value_dim: 32
+  rounds: 2
+  round_timing: same_step
+  critic_hidden: 128
+  gate: both
+  encoder: linear
+  image: ""
+  conv_layers: 16:3:1
+train:
+  algo: ic3net
+  mean_ratio: 0.0
+  team_reward: false
+  num_envs: 800
+  updates: 20000
+  lr: 0.001
+  lr_final: 0.0001
+  rmsprop_alpha: 0.97
+  rmsprop_eps: 1.0e-06
+  gamma: 1.0
+  entropy_coef: 0.0
+  entropy_coef_final: -1
+  entropy_coef_updates: 0
+  value_coef: 0.01
+  critic_detach: true
+  gae_lambda: 1
+  normalize_advantages: false
+  max_grad_norm: 0
+  gate_warmup: 2500
+  init_from: ""
+  bptt: 10
+  shards: 2
+  threads: 1
+  log_interval: 25
+  checkpoint_interval: 50
+eval:
+  episodes: 1000
+  seed: 1000003
+  num_envs: 100
+  greedy: false
