@@ -19,7 +19,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pp_reference import Episode  # noqa: E402
+from pp_reference import Episode, manhattan  # noqa: E402
 from replay_util import parse_replay_args  # noqa: E402
 
 
@@ -71,7 +71,7 @@ def best_steps(ep, plans):
         for t, cells in enumerate(plan["cells"]):
             pos = [divmod(c, d) for c in cells]
             if q in pos:
-                far = max(abs(r - q[0]) + abs(c - q[1]) for r, c in pos)
+                far = max(manhattan(p, q) for p in pos)
                 return min(t + far, ep.max_steps), bool(plan["optimal"]), min(t, ep.max_steps)
         return ep.max_steps, bool(plan["optimal"]), ep.max_steps
     raise ValueError(f"no class of the plans holds the start {ep.starts}")
